@@ -1,0 +1,310 @@
+"""Scene configuration: the schema with defaults and ranges, loading, overrides, refusal.
+
+A scene is a YAML mapping. Every key has a type, a default and an allowed range, all listed
+in :data:`SCHEMA`; ``python -m sph keys`` prints them. A key that does not exist, a value of
+the wrong type or a value outside its range is refused before anything runs, by a
+:class:`ConfigError` that names the dotted key, the value and the allowed range.
+"""
+from __future__ import annotations
+
+import copy
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+
+class ConfigError(ValueError):
+    """A scene configuration that cannot run; the message names key, value and limit."""
+
+
+# ----------------------------------------------------------------------------- schema nodes
+@dataclass
+class Num:
+    default: Any
+    lo: float | None = None
+    hi: float | None = None
+    lo_open: bool = False
+    integer: bool = False
+    nullable: bool = False
+    doc: str = ""
+
+    def range_text(self) -> str:
+        lo = "-inf" if self.lo is None else f"{self.lo:g}"
+        hi = "inf" if self.hi is None else f"{self.hi:g}"
+        kind = "an integer" if self.integer else "a number"
+        return f"{kind} in {'(' if self.lo_open else '['}{lo}, {hi}]" + (
+            " or null" if self.nullable else "")
+
+    def check(self, key: str, v):
+        if v is None:
+            if self.nullable:
+                return None
+            raise ConfigError(f"{key}: null is not allowed; expected {self.range_text()}")
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            if isinstance(v, str):
+                try:  # YAML 1.1 reads 1e-3 as a string
+                    v = float(v)
+                except ValueError:
+                    raise ConfigError(f"{key} = {v!r} is not {self.range_text()}") from None
+            else:
+                raise ConfigError(f"{key} = {v!r} is not {self.range_text()}")
+        if self.integer:
+            if float(v) != int(v):
+                raise ConfigError(f"{key} = {v!r} is not {self.range_text()}")
+            v = int(v)
+        else:
+            v = float(v)
+        if not math.isfinite(v):
+            raise ConfigError(f"{key} = {v!r} is not finite; expected {self.range_text()}")
+        if self.lo is not None and (v < self.lo or (self.lo_open and v == self.lo)):
+            raise ConfigError(f"{key} = {v!r} is out of range: expected {self.range_text()}")
+        if self.hi is not None and v > self.hi:
+            raise ConfigError(f"{key} = {v!r} is out of range: expected {self.range_text()}")
+        return v
+
+
+@dataclass
+class Str:
+    default: Any = ""
+    choices: tuple | None = None
+    doc: str = ""
+
+    def range_text(self):
+        return "one of " + ", ".join(map(repr, self.choices)) if self.choices else "a string"
+
+    def check(self, key, v):
+        if not isinstance(v, str):
+            raise ConfigError(f"{key} = {v!r} is not {self.range_text()}")
+        if self.choices and v not in self.choices:
+            raise ConfigError(f"{key} = {v!r} is not {self.range_text()}")
+        return v
+
+
+@dataclass
+class Bool:
+    default: bool = False
+    doc: str = ""
+
+    def range_text(self):
+        return "true or false"
+
+    def check(self, key, v):
+        if not isinstance(v, bool):
+            raise ConfigError(f"{key} = {v!r} is not true or false")
+        return v
+
+
+@dataclass
+class Dict:
+    fields: dict
+    optional: bool = False  # an optional section: absent means "this part is not in the scene"
+    doc: str = ""
+
+    def check(self, key, v):
+        if v is None:
+            v = {}
+        if not isinstance(v, dict):
+            raise ConfigError(f"{key or 'scene'} must be a mapping, got {type(v).__name__}")
+        unknown = sorted(set(v) - set(self.fields))
+        if unknown:
+            k = f"{key}.{unknown[0]}" if key else unknown[0]
+            raise ConfigError(
+                f"unknown key {k!r}; allowed keys here: {', '.join(sorted(self.fields))}")
+        out = {}
+        for name, node in self.fields.items():
+            sub = f"{key}.{name}" if key else name
+            if isinstance(node, Dict) and node.optional:
+                if name in v and v[name] is not None and v[name] is not False:
+                    out[name] = node.check(sub, v[name])
+                else:
+                    out[name] = None
+            elif name in v:
+                out[name] = node.check(sub, v[name])
+            else:
+                out[name] = copy.deepcopy(default_of(node))
+        return out
+
+
+@dataclass
+class ListOf:
+    item: Any
+    default: list = field(default_factory=list)
+    doc: str = ""
+
+    def check(self, key, v):
+        if v is None:
+            return []
+        if not isinstance(v, list):
+            raise ConfigError(f"{key} must be a list, got {v!r}")
+        return [self.item.check(f"{key}[{i}]", e) for i, e in enumerate(v)]
+
+
+def default_of(node):
+    if isinstance(node, Dict):
+        return None if node.optional else {k: default_of(n) for k, n in node.fields.items()}
+    return node.default
+
+
+# ----------------------------------------------------------------------------- the schema
+SCHEMA = Dict({
+    "name": Str("scene", doc="scene label, used in output attributes"),
+    "description": Str("", doc="what the scene is"),
+    "reference": Str("", doc="literature reference of the setup"),
+    "resolution": Dict({
+        "dp": Num(0.01, 0.001, 0.1, lo_open=True, doc="particle spacing [m]"),
+    }),
+    "physics": Dict({
+        "h_over_dp": Num(1.7, 1.2, 2.5, doc="smoothing length h / dp"),
+        "kappa": Num(10.0, 5.0, 40.0, doc="c0 = kappa sqrt(g depth_ref)"),
+        "depth_ref": Num(None, 0.0, 100.0, lo_open=True, nullable=True,
+                         doc="depth for c0 [m]; null: the fluid block's depth"),
+        "alpha": Num(0.01, 0.0, 1.0, doc="Monaghan artificial viscosity"),
+        "eps": Num(0.5, 0.0, 1.0, doc="XSPH coefficient"),
+        "rho0": Num(1000.0, 500.0, 2000.0, doc="reference density [kg/m^3]"),
+        "g": Num(9.81, 0.0, 50.0, doc="gravity [m/s^2]"),
+        "cfl": Num(0.2, 0.0, 0.3, lo_open=True,
+                   doc="CFL number of the variable step (Verlet: 0.3 is the stable bound "
+                       "measured here)"),
+        "delta": Num(0.0, 0.0, 0.5,
+                     doc="density diffusion coefficient (0: off, the slides' scheme; 0.1 is "
+                         "usual; Molteni-Colagrossi with Fourtakas' hydrostatic correction)"),
+        "shepard_every": Num(30, 0, 10000, integer=True,
+                             doc="Shepard density filter interval in steps (0: off)"),
+        "integrator": Str("kdk", choices=("kdk", "verlet"),
+                          doc="kdk: kick-drift-kick leapfrog; verlet: Verlet with an Euler "
+                              "step every sync_every steps (DualSPHysics)"),
+        "sync_every": Num(30, 1, 10000, integer=True,
+                          doc="Verlet Euler step interval when the Shepard filter is off"),
+    }),
+    "tank": Dict({
+        "length": Num(2.0, 0.0, 200.0, lo_open=True, doc="inner length [m], x = 0 .. length"),
+        "height": Num(0.5, 0.0, 50.0, lo_open=True, doc="wall height above the bed [m]"),
+        "wall_layers": Num(0, 0, 10, integer=True,
+                           doc="layers of wall particles (0: ceil(2h/dp))"),
+    }),
+    "fluid": Dict({
+        "x0": Num(0.0, 0.0, 200.0, doc="fluid block start [m]"),
+        "x1": Num(None, 0.0, 200.0, nullable=True, doc="fluid block end [m]; null: tank.length"),
+        "depth": Num(0.3, 0.0, 50.0, lo_open=True,
+                     doc="fluid block height = still water depth d [m]"),
+    }),
+    "run": Dict({
+        "t_end": Num(1.0, 0.0, 1.0e5, lo_open=True, doc="simulated time [s]"),
+        "probe_every": Num(0.01, 0.0, 100.0, lo_open=True, doc="probe sampling interval [s]"),
+        "snapshot_every": Num(None, 0.0, 1.0e5, lo_open=True, nullable=True,
+                              doc="particle snapshot interval [s]; null: none"),
+        "progress_every": Num(10.0, 0.0, 1.0e5, doc="progress line interval, wall seconds"),
+    }),
+    "probes": Dict({
+        "gauges": ListOf(Dict({"id": Str("g"), "x": Num(0.0, 0.0, 200.0)}),
+                         doc="free-surface gauges at fixed x"),
+        "points": ListOf(Dict({"id": Str("p"), "x": Num(0.0, -1.0, 200.0),
+                               "z": Num(0.0, -1.0, 50.0)}),
+                         doc="velocity and pressure probes at (x, z)"),
+        "gauge_dz_over_dp": Num(0.25, 0.05, 1.0, doc="gauge scan step in dp"),
+        "front": Bool(False, doc="record the surge-front position (largest fluid x)"),
+    }),
+})
+
+
+# ----------------------------------------------------------------------------- helpers
+def set_dotted(cfg: dict, dotted: str, value):
+    """Set ``a.b.c = value`` in a nested mapping, creating sections as needed."""
+    keys = dotted.split(".")
+    d = cfg
+    for k in keys[:-1]:
+        if d.get(k) is None:
+            d[k] = {}
+        d = d[k]
+        if not isinstance(d, dict):
+            raise ConfigError(f"--set {dotted}: {k!r} is not a section")
+    d[keys[-1]] = value
+
+
+def parse_override(text: str):
+    """``dotted.key=value`` with the value read as YAML (numbers, lists, null)."""
+    if "=" not in text:
+        raise ConfigError(f"--set expects dotted.key=value, got {text!r}")
+    k, v = text.split("=", 1)
+    return k.strip(), yaml.safe_load(v)
+
+
+def validate(raw: dict) -> dict:
+    """Fill defaults, refuse unknown keys and out-of-range values, then check physics."""
+    cfg = SCHEMA.check("", raw)
+    check_physics(cfg)
+    return cfg
+
+
+def check_physics(cfg: dict):
+    """Checks that involve several keys (each message names the key and the limit)."""
+    dp = cfg["resolution"]["dp"]
+    t, f = cfg["tank"], cfg["fluid"]
+    x1 = t["length"] if f["x1"] is None else f["x1"]
+    if x1 > t["length"] + 1e-12:
+        raise ConfigError(f"fluid.x1 = {x1} exceeds tank.length = {t['length']}")
+    if f["x0"] >= x1:
+        raise ConfigError(f"fluid.x0 = {f['x0']} must be < fluid.x1 = {x1}")
+    if f["depth"] > t["height"]:
+        raise ConfigError(f"fluid.depth = {f['depth']} exceeds tank.height = {t['height']}")
+    for key, length in (("fluid.depth", f["depth"]), ("fluid.x1 - fluid.x0", x1 - f["x0"])):
+        if length < 4 * dp:
+            raise ConfigError(
+                f"{key} = {length:g} m is under 4 particles at resolution.dp = {dp:g} m; "
+                f"use dp <= {length / 4:g}")
+    for i, g in enumerate(cfg["probes"]["gauges"]):
+        if not 0.0 <= g["x"] <= t["length"]:
+            raise ConfigError(f"probes.gauges[{i}].x = {g['x']} is outside the tank "
+                              f"[0, {t['length']}]")
+    ids = [g["id"] for g in cfg["probes"]["gauges"]]
+    if len(set(ids)) != len(ids):
+        raise ConfigError(f"probes.gauges: ids must be unique, got {ids}")
+    ids = [p["id"] for p in cfg["probes"]["points"]]
+    if len(set(ids)) != len(ids):
+        raise ConfigError(f"probes.points: ids must be unique, got {ids}")
+
+
+def load_scene(path: str | Path, overrides: list[str] | tuple = (), **direct) -> dict:
+    """Read a scene file, apply ``--set`` overrides and direct values, validate.
+
+    ``direct`` maps dotted keys to values (``{"resolution.dp": 0.005}``); ``None`` values
+    are ignored so that CLI options left out keep the scene's value.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError(f"scene file {str(path)!r} does not exist")
+    with open(path) as fh:
+        try:
+            raw = yaml.safe_load(fh) or {}
+        except yaml.YAMLError as e:
+            raise ConfigError(f"{path}: not valid YAML: {e}") from None
+    if not isinstance(raw, dict):
+        raise ConfigError(f"{path}: a scene must be a mapping of sections")
+    for text in overrides:
+        k, v = parse_override(text)
+        set_dotted(raw, k, v)
+    for k, v in direct.items():
+        if v is not None:
+            set_dotted(raw, k, v)
+    return validate(raw)
+
+
+def describe_keys(node=SCHEMA, prefix="") -> list[str]:
+    """One line per key: dotted name, allowed range, default, doc."""
+    lines = []
+    for name, sub in node.fields.items():
+        key = f"{prefix}{name}"
+        if isinstance(sub, Dict):
+            lines += describe_keys(sub, key + ".")
+        elif isinstance(sub, ListOf):
+            lines.append(f"{key}: list ({sub.doc})")
+            if isinstance(sub.item, Dict):
+                lines += describe_keys(sub.item, key + "[].")
+        else:
+            lines.append(f"{key}: {sub.range_text()}, default {json.dumps(sub.default)}"
+                         + (f" -- {sub.doc}" if sub.doc else ""))
+    return lines

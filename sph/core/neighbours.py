@@ -1,0 +1,137 @@
+"""Cell-linked neighbour search with particles stored in cell order.
+
+The domain is covered by square cells of side ``2h`` (the kernel support), numbered
+row-major (``cell = cz * nx + cx``). Each step the particles are counting-sorted by cell and
+every per-particle array is permuted into that order, so the particles of three
+horizontally adjacent cells are one contiguous slice: a particle's neighbours are three
+slices ``cell_start[row * nx + cx - 1] : cell_start[row * nx + cx + 2]``, one per row.
+
+Particles outside the grid are clamped into its edge cells: that keeps every pair within
+``2h`` in adjacent cells (so the search stays exact) and only costs speed.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .._numba import njit, njit_parallel, prange
+
+
+class Grid:
+    """A cell grid over the box [x0, x0 + nx s] x [z0, z0 + nz s] with cell side s [m]."""
+
+    def __init__(self, x0: float, z0: float, x1: float, z1: float, s: float):
+        self.s = float(s)
+        self.x0 = float(x0)
+        self.z0 = float(z0)
+        self.nx = max(1, int(math.ceil((x1 - x0) / s)))
+        self.nz = max(1, int(math.ceil((z1 - z0) / s)))
+        self.ncell = self.nx * self.nz
+        self.cell_start = np.zeros(self.ncell + 1, dtype=np.int64)
+
+    def args(self):
+        return self.x0, self.z0, 1.0 / self.s, self.nx, self.nz
+
+
+@njit_parallel
+def compute_cells(x, z, x0, z0, inv_s, nx, nz, cell):
+    """Cell index of every particle, clamped into the grid."""
+    n = x.shape[0]
+    for i in prange(n):
+        cx = int(math.floor((x[i] - x0) * inv_s))
+        cz = int(math.floor((z[i] - z0) * inv_s))
+        if cx < 0:
+            cx = 0
+        elif cx >= nx:
+            cx = nx - 1
+        if cz < 0:
+            cz = 0
+        elif cz >= nz:
+            cz = nz - 1
+        cell[i] = cz * nx + cx
+
+
+@njit
+def counting_sort(cell, ncell, perm, cell_start, count):
+    """Stable counting sort: perm[k] is the old index of the k-th particle in cell order.
+
+    On return ``cell_start[c]:cell_start[c+1]`` are the sorted indices in cell c and
+    ``cell`` itself is left unsorted (the caller permutes it with the rest).
+    """
+    n = cell.shape[0]
+    for c in range(ncell + 1):
+        count[c] = 0
+    for i in range(n):
+        count[cell[i] + 1] += 1
+    cell_start[0] = 0
+    for c in range(ncell):
+        cell_start[c + 1] = cell_start[c] + count[c + 1]
+        count[c + 1] = cell_start[c]
+    for i in range(n):
+        c = cell[i]
+        k = count[c + 1]
+        perm[k] = i
+        count[c + 1] = k + 1
+
+
+@njit_parallel
+def gather_rows(src, perm, dst):
+    """dst[f, k] = src[f, perm[k]] for every row f (float state in structure-of-arrays)."""
+    nf = src.shape[0]
+    n = perm.shape[0]
+    for k in prange(n):
+        j = perm[k]
+        for f in range(nf):
+            dst[f, k] = src[f, j]
+
+
+@njit_parallel
+def gather_int(src, perm, dst):
+    n = perm.shape[0]
+    for k in prange(n):
+        dst[k] = src[perm[k]]
+
+
+@njit
+def neighbour_count(x, z, cell, cell_start, nx, nz, radius):
+    """Number of neighbours within ``radius`` of each particle (self excluded), via cells."""
+    n = x.shape[0]
+    out = np.zeros(n, dtype=np.int64)
+    r2max = radius * radius
+    for i in range(n):
+        c = cell[i]
+        cx = c % nx
+        cz = c // nx
+        xa = max(cx - 1, 0)
+        xb = min(cx + 1, nx - 1)
+        for rz in range(max(cz - 1, 0), min(cz + 2, nz)):
+            for j in range(cell_start[rz * nx + xa], cell_start[rz * nx + xb + 1]):
+                if j != i:
+                    dx = x[i] - x[j]
+                    dz = z[i] - z[j]
+                    if dx * dx + dz * dz < r2max:
+                        out[i] += 1
+    return out
+
+
+def neighbour_lists(x, z, grid: Grid, radius):
+    """Python-level neighbour sets (for tests): sorts a copy and maps back to input order."""
+    n = x.shape[0]
+    cell = np.empty(n, dtype=np.int64)
+    compute_cells(x, z, *grid.args(), cell)
+    perm = np.empty(n, dtype=np.int64)
+    count = np.empty(grid.ncell + 1, dtype=np.int64)
+    counting_sort(cell, grid.ncell, perm, grid.cell_start, count)
+    xs, zs, cs = x[perm], z[perm], cell[perm]
+    out = [set() for _ in range(n)]
+    nx, nz = grid.nx, grid.nz
+    for k in range(n):
+        cx, cz = cs[k] % nx, cs[k] // nx
+        for rz in range(max(cz - 1, 0), min(cz + 2, nz)):
+            a = grid.cell_start[rz * nx + max(cx - 1, 0)]
+            b = grid.cell_start[rz * nx + min(cx + 1, nx - 1) + 1]
+            for j in range(a, b):
+                if j != k and (xs[k] - xs[j]) ** 2 + (zs[k] - zs[j]) ** 2 < radius * radius:
+                    out[perm[k]].add(int(perm[j]))
+    return out

@@ -1,0 +1,209 @@
+"""WCSPH rates of change: the slides' scheme (He et al. 2017), DESIGN section 3.1.
+
+Continuity   d rho_i/dt = sum_j m u_ij . grad_i W_ij
+Momentum     d u_i/dt   = -sum_j m (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij + g
+Viscosity    Pi_ij = -alpha cbar_ij mu_ij / rhobar_ij  if u_ij . r_ij < 0,
+             mu_ij = h u_ij . r_ij / (r_ij^2 + 0.01 h^2)          (Monaghan 1992)
+EOS          p = B [(rho/rho0)^gamma - 1],  B = rho0 c0^2 / gamma,  gamma = 7  (Tait)
+             c  = c0 (rho/rho0)^((gamma-1)/2)
+XSPH         d r_i/dt = u_i - eps sum_j m u_ij / rhobar_ij W_ij   (Monaghan 1989)
+Shepard      rho_i <- sum_j m W_ij / sum_j (m/rho_j) W_ij, self included, fluid i only.
+
+All particles have the same mass m = rho0 dp^2 [kg/m] (2-D). Units SI.
+
+Everything here is one gather pass per particle (``prange`` over particles, no writes to j),
+with every pair term of the step fused into it.
+"""
+from __future__ import annotations
+
+import math
+
+from .._numba import njit, njit_parallel, prange
+from .kernel import wendland_f, wendland_w
+
+# kinds as literals so that the jitted loops see compile-time constants
+_FLUID = 0
+_WALL = 1
+_PADDLE = 2
+_BUFFER_IN = 3
+_BUFFER_OUT = 4
+
+
+@njit_parallel
+def equation_of_state(rho, rho0, c0, p, cs):
+    """Tait EOS with gamma = 7: pressure p [Pa] and sound speed cs [m/s] from rho."""
+    n = rho.shape[0]
+    b = rho0 * c0 * c0 / 7.0
+    inv = 1.0 / rho0
+    for i in prange(n):
+        r = rho[i] * inv
+        r3 = r * r * r
+        p[i] = b * (r3 * r3 * r - 1.0)
+        cs[i] = c0 * r3
+
+
+@njit_parallel
+def compute_rates(x, z, u, w, rho, p, cs, kind, cell, cell_start, nx, nz,
+                  h, mass, alpha, eps, alpha_d, delta, c0, gz,
+                  ax, az, drho, xu, xw, mu_max):
+    """One fused pair pass.
+
+    Fluid i: pressure + viscous acceleration (ax, az, without gravity), continuity (drho),
+    XSPH correction velocity (xu, xw, over moving-fluid neighbours) and the largest
+    |h u_ij.r_ij/(r^2 + 0.01 h^2)| (mu_max) for the time-step bound.
+    Wall/paddle i (DBC): continuity from fluid and buffer neighbours only.
+    Other kinds: nothing (their state is imposed by their part).
+
+    ``delta`` > 0 adds density diffusion between fluid particles (Molteni and Colagrossi
+    2009) with the hydrostatic part removed (Fourtakas et al. 2019, Comput. Fluids 190):
+        d rho_i/dt += 2 delta h c0 sum_j (m/rho_j) [(rho_i - rho_j) - (rho_i - rho_j)^H] F_ij
+    with the linearised hydrostatic difference (rho_i - rho_j)^H = rho_j g_z (z_i - z_j) / c0^2
+    (g_z < 0). Only fluid-fluid pairs diffuse.
+    """
+    n = x.shape[0]
+    h2 = h * h
+    r2max = 4.0 * h2
+    eta2 = 0.01 * h2
+    dd = 2.0 * delta * h * c0
+    hyd = gz / (c0 * c0)  # d rho^H / dz divided by rho: rho^H_i - rho^H_j = rho hyd (z_i - z_j)
+    for i in prange(n):
+        ki = kind[i]
+        c = cell[i]
+        cx = c % nx
+        cz = c // nx
+        xa = cx - 1 if cx > 0 else 0
+        xb = cx + 1 if cx < nx - 1 else nx - 1
+        za = cz - 1 if cz > 0 else 0
+        zb = cz + 2 if cz < nz - 1 else nz
+        xi = x[i]
+        zi = z[i]
+        ui = u[i]
+        wi = w[i]
+        rhoi = rho[i]
+        if ki == _FLUID:
+            pri = p[i] / (rhoi * rhoi)
+            ci = cs[i]
+            sax = 0.0
+            saz = 0.0
+            sdr = 0.0
+            sxu = 0.0
+            sxw = 0.0
+            smu = 0.0
+            sdd = 0.0
+            for rz in range(za, zb):
+                j0 = cell_start[rz * nx + xa]
+                j1 = cell_start[rz * nx + xb + 1]
+                for j in range(j0, j1):
+                    dx = xi - x[j]
+                    dz = zi - z[j]
+                    r2 = dx * dx + dz * dz
+                    if r2 >= r2max or j == i:
+                        continue
+                    q = math.sqrt(r2) / h
+                    f = wendland_f(q, alpha_d, h)
+                    du = ui - u[j]
+                    dw = wi - w[j]
+                    vr = du * dx + dw * dz
+                    rhoj = rho[j]
+                    sdr += vr * f
+                    mu = h * vr / (r2 + eta2)
+                    pij = pri + p[j] / (rhoj * rhoj)
+                    if vr < 0.0:
+                        pij -= alpha * (ci + cs[j]) * mu / (rhoi + rhoj)
+                        if -mu > smu:
+                            smu = -mu
+                    elif mu > smu:
+                        smu = mu
+                    sax -= pij * f * dx
+                    saz -= pij * f * dz
+                    kj = kind[j]
+                    if kj == _FLUID or kj == _BUFFER_IN or kj == _BUFFER_OUT:
+                        wk = wendland_w(q, alpha_d) * 2.0 / (rhoi + rhoj)
+                        sxu -= du * wk
+                        sxw -= dw * wk
+                        if kj == _FLUID:
+                            sdd += ((rhoi - rhoj) - rhoj * hyd * dz) * f / rhoj
+            ax[i] = mass * sax
+            az[i] = mass * saz
+            drho[i] = mass * (sdr + dd * sdd)
+            xu[i] = eps * mass * sxu
+            xw[i] = eps * mass * sxw
+            mu_max[i] = smu
+        elif ki == _WALL or ki == _PADDLE:
+            sdr = 0.0
+            for rz in range(za, zb):
+                j0 = cell_start[rz * nx + xa]
+                j1 = cell_start[rz * nx + xb + 1]
+                for j in range(j0, j1):
+                    kj = kind[j]
+                    if kj == _WALL or kj == _PADDLE or kj == 5:
+                        continue
+                    dx = xi - x[j]
+                    dz = zi - z[j]
+                    r2 = dx * dx + dz * dz
+                    if r2 >= r2max:
+                        continue
+                    q = math.sqrt(r2) / h
+                    f = wendland_f(q, alpha_d, h)
+                    sdr += ((ui - u[j]) * dx + (wi - w[j]) * dz) * f
+            ax[i] = 0.0
+            az[i] = 0.0
+            drho[i] = mass * sdr
+            xu[i] = 0.0
+            xw[i] = 0.0
+            mu_max[i] = 0.0
+        else:
+            ax[i] = 0.0
+            az[i] = 0.0
+            drho[i] = 0.0
+            xu[i] = 0.0
+            xw[i] = 0.0
+            mu_max[i] = 0.0
+
+
+@njit_parallel
+def shepard_filter(x, z, rho, kind, cell, cell_start, nx, nz, h, alpha_d, out):
+    """Shepard-filtered density of fluid particles into ``out`` (others copied).
+
+    rho_i = sum_j W_ij / sum_j W_ij / rho_j over all neighbours, self included (equal masses).
+    """
+    n = x.shape[0]
+    r2max = 4.0 * h * h
+    for i in prange(n):
+        if kind[i] != _FLUID:
+            out[i] = rho[i]
+            continue
+        c = cell[i]
+        cx = c % nx
+        cz = c // nx
+        xa = cx - 1 if cx > 0 else 0
+        xb = cx + 1 if cx < nx - 1 else nx - 1
+        za = cz - 1 if cz > 0 else 0
+        zb = cz + 2 if cz < nz - 1 else nz
+        num = 0.0
+        den = 0.0
+        for rz in range(za, zb):
+            for j in range(cell_start[rz * nx + xa], cell_start[rz * nx + xb + 1]):
+                dx = x[i] - x[j]
+                dz = z[i] - z[j]
+                r2 = dx * dx + dz * dz
+                if r2 < r2max:
+                    wk = wendland_w(math.sqrt(r2) / h, alpha_d)
+                    num += wk
+                    den += wk / rho[j]
+        out[i] = num / den
+
+
+@njit
+def step_bounds(ax, az, mu_max, kind, gx, gz):
+    """Largest fluid acceleration |a + g| [m/s^2] and largest mu term [m/s] over fluid."""
+    amax = 0.0
+    mmax = 0.0
+    for i in range(ax.shape[0]):
+        if kind[i] == _FLUID:
+            a = (ax[i] + gx) ** 2 + (az[i] + gz) ** 2
+            if a > amax:
+                amax = a
+            if mu_max[i] > mmax:
+                mmax = mu_max[i]
+    return math.sqrt(amax), mmax

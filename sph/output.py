@@ -1,0 +1,168 @@
+"""netCDF output (DESIGN 3.8), written to a temporary name and renamed into place.
+
+``probes.nc``     CF discrete sampling geometry ``timeSeries``: ``eta(time, gauge)`` with
+                  coordinate ``gauge_x``; ``u, w, p (time, probe)`` with ``probe_x, probe_z``;
+                  string ids with ``cf_role = timeseries_id``; run diagnostics on ``time``.
+``particles.nc``  CF ``trajectory``: ``x, z, u, w, rho, p, kind (particle, time)``; ``kind``
+                  carries ``flag_values`` / ``flag_meanings``.
+``summary.json``  particle counts by kind at start and end, steps, time, wall seconds,
+                  particle-steps per second, force evaluations per step, threads.
+
+A file appears under its final name only once it is complete; a run that dies leaves at
+most ``*.tmp`` files, and the outputs of an earlier run stay until the new ones replace them.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from pathlib import Path
+
+import numba
+import numpy as np
+import xarray as xr
+
+from . import __version__
+from .core import kinds
+from .probes import DIAG_VARS
+
+_SRC = Path(__file__).resolve().parent
+
+
+def source_hash() -> str:
+    """SHA-256 over the package's .py files (the workflow reruns when it changes)."""
+    h = hashlib.sha256()
+    for p in sorted(_SRC.rglob("*.py")):
+        h.update(p.relative_to(_SRC).as_posix().encode())
+        h.update(p.read_bytes())
+    return h.hexdigest()[:16]
+
+
+def _atomic_netcdf(ds: xr.Dataset, path: Path):
+    tmp = path.with_name(path.name + ".tmp")
+    ds.to_netcdf(tmp, engine="netcdf4")
+    os.replace(tmp, path)
+
+
+def atomic_json(obj, path: Path):
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "w") as fh:
+        json.dump(obj, fh, indent=2, default=float)
+        fh.flush()
+        os.fsync(fh.fileno())
+    os.replace(tmp, path)
+
+
+def provenance(sim, threads) -> dict:
+    return {
+        "scene": sim.cfg["name"],
+        "scene_config_json": json.dumps(sim.cfg, sort_keys=True),
+        "sph_version": __version__,
+        "sph_source_hash": source_hash(),
+        "numba_version": numba.__version__,
+        "numba_threads": int(threads),
+        "wall_seconds": float(sim.wall_seconds),
+        "steps": int(sim.step),
+        "simulated_time_s": float(sim.t),
+        "particles": int(sim.n),
+        "particle_steps_per_s": float(sim.n * sim.step / max(sim.wall_seconds, 1e-12)),
+        "force_evaluations_per_step": 1,
+        "integrator": "Verlet with an Euler step every shepard_every steps",
+    }
+
+
+def probes_dataset(rec, sim, threads) -> xr.Dataset:
+    s = rec.trimmed()
+    k = sim.k
+    ds = xr.Dataset(coords={
+        "time": ("time", s["time"], {"units": "s", "long_name": "simulated time",
+                                     "standard_name": "time", "axis": "T"}),
+    })
+    ds["gauge"] = ("gauge", np.array(rec.gauge_ids, dtype=object),
+                   {"long_name": "wave gauge id", "cf_role": "timeseries_id"})
+    ds.coords["gauge_x"] = ("gauge", rec.gx, {"units": "m", "long_name": "gauge position x"})
+    ds["eta"] = (("time", "gauge"), s["eta"],
+                 {"units": "m", "long_name": "free-surface elevation above still water level",
+                  "standard_name": "sea_surface_height_above_mean_sea_level"})
+    ds["probe"] = ("probe", np.array(rec.point_ids, dtype=object),
+                   {"long_name": "velocity and pressure probe id", "cf_role": "timeseries_id"})
+    ds.coords["probe_x"] = ("probe", rec.px, {"units": "m", "long_name": "probe position x"})
+    ds.coords["probe_z"] = ("probe", rec.pz, {"units": "m", "positive": "up",
+                                             "long_name": "probe height above the bed"})
+    ds["u"] = (("time", "probe"), s["u"], {"units": "m s-1",
+                                           "long_name": "horizontal velocity (Shepard interp.)"})
+    ds["w"] = (("time", "probe"), s["w"], {"units": "m s-1",
+                                           "long_name": "vertical velocity (Shepard interp.)"})
+    ds["p"] = (("time", "probe"), s["p"], {"units": "Pa",
+                                           "long_name": "pressure (Shepard interp.)"})
+    for name, (ln, units) in DIAG_VARS.items():
+        ds[name] = ("time", s[name], {"units": units, "long_name": ln})
+    for p in sim.parts:
+        for name, (ln, units) in getattr(p, "series_meta", {}).items():
+            if name in s:
+                ds[name] = ("time", s[name], {"units": units, "long_name": ln})
+    ds.attrs.update({
+        "Conventions": "CF-1.10",
+        "featureType": "timeSeries",
+        "title": f"SPH probes: {sim.cfg['name']}",
+        "still_water_depth_m": k.depth,
+        "dp_m": k.dp, "h_m": k.h, "c0_m_s": k.c0,
+        "probe_every_s": rec.every,
+        **provenance(sim, threads),
+    })
+    return ds
+
+
+def particles_dataset(rec, sim, threads) -> xr.Dataset:
+    snaps = rec.snaps
+    t = np.array([s["time"] for s in snaps])
+    ds = xr.Dataset(coords={"time": ("time", t, {"units": "s", "standard_name": "time",
+                                                 "long_name": "simulated time"})})
+    ds["particle"] = ("particle", np.arange(sim.n, dtype=np.int64),
+                      {"long_name": "particle id", "cf_role": "trajectory_id"})
+    meta = {"x": ("m", "position x"), "z": ("m", "height above the bed"),
+            "u": ("m s-1", "horizontal velocity"), "w": ("m s-1", "vertical velocity"),
+            "rho": ("kg m-3", "density"), "p": ("Pa", "pressure")}
+    for name, (units, ln) in meta.items():
+        arr = np.stack([s[name] for s in snaps], axis=1)
+        attrs = {"units": units, "long_name": ln}
+        if name == "z":
+            attrs["positive"] = "up"
+        ds[name] = (("particle", "time"), arr, attrs)
+    kind = np.stack([s["kind"] for s in snaps], axis=1)
+    ds["kind"] = (("particle", "time"), kind, {
+        "long_name": "particle kind",
+        "flag_values": np.array(sorted(kinds.NAMES), dtype=np.int8),
+        "flag_meanings": " ".join(kinds.NAMES[v] for v in sorted(kinds.NAMES))})
+    ds.attrs.update({"Conventions": "CF-1.10", "featureType": "trajectory",
+                     "title": f"SPH particle snapshots: {sim.cfg['name']}",
+                     **provenance(sim, threads)})
+    return ds
+
+
+def summary(sim, threads) -> dict:
+    return {
+        "scene": sim.cfg["name"],
+        "particles_start": sim.n_start,
+        "particles_end": sim.count_kinds(),
+        "particles": sim.n,
+        "steps": sim.step,
+        "simulated_time_s": sim.t,
+        "wall_seconds": sim.wall_seconds,
+        "particle_steps_per_s": sim.n * sim.step / max(sim.wall_seconds, 1e-12),
+        "force_evaluations_per_step": 1,
+        "threads": int(threads),
+        "dp_m": sim.k.dp,
+        "h_m": sim.k.h,
+        "c0_m_s": sim.k.c0,
+        "sph_version": __version__,
+        "sph_source_hash": source_hash(),
+    }
+
+
+def write_all(out: Path, rec, sim, threads):
+    out.mkdir(parents=True, exist_ok=True)
+    _atomic_netcdf(probes_dataset(rec, sim, threads), out / "probes.nc")
+    if rec.snaps:
+        _atomic_netcdf(particles_dataset(rec, sim, threads), out / "particles.nc")
+    atomic_json(summary(sim, threads), out / "summary.json")

@@ -1,0 +1,170 @@
+"""Probes (DESIGN 3.6): wave gauges, velocity/pressure probes, run diagnostics.
+
+Wave gauge at x: the kernel-interpolated fluid fraction
+    phi(x, z) = sum_{j fluid} (m_j / rho_j) W(|r - r_j|)
+is scanned downward from the top of the domain in steps of ``gauge_dz_over_dp * dp``; the
+surface is where phi first reaches 0.5, linearly interpolated between the two samples
+around the crossing. eta = z_surface - d. A column with no fluid gives NaN.
+
+Velocity/pressure probe at (x, z): Shepard-normalised interpolation over fluid neighbours,
+    f(r) = sum_j (m_j/rho_j) f_j W / sum_j (m_j/rho_j) W,
+NaN where sum_j (m_j/rho_j) W < 0.5 (the probe is not under water).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._numba import njit, njit_parallel, prange
+from .core.kernel import wendland_w
+
+_FLUID = 0
+
+
+@njit(inline="always")
+def _fraction(px, pz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz, h, mass,
+              alpha_d):
+    cx = int(math.floor((px - x0) * inv_s))
+    cz = int(math.floor((pz - z0) * inv_s))
+    cx = min(max(cx, 0), nx - 1)
+    cz = min(max(cz, 0), nz - 1)
+    r2max = 4.0 * h * h
+    s = 0.0
+    for rz in range(max(cz - 1, 0), min(cz + 2, nz)):
+        for j in range(cell_start[rz * nx + max(cx - 1, 0)],
+                       cell_start[rz * nx + min(cx + 1, nx - 1) + 1]):
+            if kind[j] != _FLUID:
+                continue
+            dx = px - x[j]
+            dz = pz - z[j]
+            r2 = dx * dx + dz * dz
+            if r2 < r2max:
+                s += mass / rho[j] * wendland_w(math.sqrt(r2) / h, alpha_d)
+    return s
+
+
+@njit_parallel
+def sample_gauges(gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz,
+                  h, mass, alpha_d, out):
+    """Free-surface height z_s [m] at each gauge x (NaN if dry)."""
+    for g in prange(gx.shape[0]):
+        prev = _fraction(gx[g], ztop, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz,
+                         h, mass, alpha_d)
+        zs = math.nan
+        zc = ztop
+        while zc > zbot:
+            zn = zc - dz
+            fn = _fraction(gx[g], zn, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz,
+                           h, mass, alpha_d)
+            if fn >= 0.5:
+                if prev >= 0.5:
+                    zs = zc
+                else:
+                    zs = zn + dz * (fn - 0.5) / (fn - prev)
+                break
+            prev = fn
+            zc = zn
+        out[g] = zs
+
+
+@njit_parallel
+def sample_points(px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, nx, nz,
+                  h, mass, alpha_d, out_u, out_w, out_p):
+    """Shepard-interpolated u, w [m/s] and p [Pa] at each probe (NaN if not under water)."""
+    r2max = 4.0 * h * h
+    for k in prange(px.shape[0]):
+        cx = min(max(int(math.floor((px[k] - x0) * inv_s)), 0), nx - 1)
+        cz = min(max(int(math.floor((pz[k] - z0) * inv_s)), 0), nz - 1)
+        su = 0.0
+        sw = 0.0
+        sp = 0.0
+        s = 0.0
+        for rz in range(max(cz - 1, 0), min(cz + 2, nz)):
+            for j in range(cell_start[rz * nx + max(cx - 1, 0)],
+                           cell_start[rz * nx + min(cx + 1, nx - 1) + 1]):
+                if kind[j] != _FLUID:
+                    continue
+                dx = px[k] - x[j]
+                dz = pz[k] - z[j]
+                r2 = dx * dx + dz * dz
+                if r2 < r2max:
+                    wv = mass / rho[j] * wendland_w(math.sqrt(r2) / h, alpha_d)
+                    s += wv
+                    su += wv * u[j]
+                    sw += wv * w[j]
+                    sp += wv * p[j]
+        if s < 0.5:
+            out_u[k] = math.nan
+            out_w[k] = math.nan
+            out_p[k] = math.nan
+        else:
+            out_u[k] = su / s
+            out_w[k] = sw / s
+            out_p[k] = sp / s
+
+
+@njit
+def diagnostics(x, z, u, w, rho, kind, xmin, xmax, zmin, mass):
+    """Fluid diagnostics: mean and max speed, min and max density, kinetic energy [J/m],
+    potential energy m g z sum without g [kg m], count outside the tank box, largest x,
+    and whether any state value is not finite."""
+    n_f = 0
+    ssum = 0.0
+    smax = 0.0
+    rmin = 1e300
+    rmax = -1e300
+    ek = 0.0
+    ez = 0.0
+    nout = 0
+    front = -1e300
+    bad = False
+    for i in range(x.shape[0]):
+        if not (math.isfinite(x[i]) and math.isfinite(z[i]) and math.isfinite(u[i])
+                and math.isfinite(w[i]) and math.isfinite(rho[i])):
+            bad = True
+        if kind[i] != _FLUID:
+            continue
+        n_f += 1
+        v2 = u[i] * u[i] + w[i] * w[i]
+        s = math.sqrt(v2)
+        ssum += s
+        if s > smax:
+            smax = s
+        if rho[i] < rmin:
+            rmin = rho[i]
+        if rho[i] > rmax:
+            rmax = rho[i]
+        ek += 0.5 * mass * v2
+        ez += mass * z[i]
+        if x[i] < xmin or x[i] > xmax or z[i] < zmin:
+            nout += 1
+        if x[i] > front:
+            front = x[i]
+    mean = ssum / n_f if n_f > 0 else 0.0
+    return mean, smax, rmin, rmax, ek, ez, nout, front, bad
+
+
+DIAG_VARS = {
+    # name: (long_name, units)
+    "fluid_speed_mean": ("mean speed of fluid particles", "m s-1"),
+    "fluid_speed_max": ("largest speed of a fluid particle", "m s-1"),
+    "fluid_rho_min": ("smallest fluid density", "kg m-3"),
+    "fluid_rho_max": ("largest fluid density", "kg m-3"),
+    "kinetic_energy": ("kinetic energy of the fluid per unit width", "J m-1"),
+    "potential_energy": ("potential energy m g z of the fluid per unit width", "J m-1"),
+    "n_outside": ("fluid particles outside the tank (beyond the walls or below the bed)", "1"),
+    "front_x": ("surge front: largest x of a fluid particle", "m"),
+    "dt": ("time step at the sample", "s"),
+}
+
+
+def empty_series(n_time, n_g, n_p):
+    return {
+        "time": np.full(n_time, np.nan),
+        "eta": np.full((n_time, n_g), np.nan),
+        "u": np.full((n_time, n_p), np.nan),
+        "w": np.full((n_time, n_p), np.nan),
+        "p": np.full((n_time, n_p), np.nan),
+        **{k: np.full(n_time, np.nan) for k in DIAG_VARS},
+    }

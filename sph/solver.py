@@ -1,0 +1,317 @@
+"""The simulation loop: state, neighbour sort, rates, parts' hooks, probes (DESIGN 3.7).
+
+Each step, in this fixed order:
+  1. sort particles by cell (all per-particle arrays permuted, cell list rebuilt);
+  2. every ``shepard_every`` steps: Shepard density filter, and the step is an Euler step;
+  3. equation of state;
+  4. probes, when a sample is due (the state at time t);
+  5. parts' ``before_forces`` (impose paddle / buffer kinematics);
+  6. the fused rate pass; parts' ``add_forces`` (sponge);
+  7. variable time step; Verlet (or Euler) update; parts' ``after_step``.
+
+The state is one float64 array ``S`` of rows (structure of arrays) plus ``kind`` and ``pid``
+(the particle's id at the start, kept through every sort).
+"""
+from __future__ import annotations
+
+import math
+import sys
+import time as _time
+
+import numpy as np
+
+from . import probes as pr
+from .core import kinds
+from .core.integrator import kdk_step, verlet_step
+from .core.kernel import alpha_d
+from .core.neighbours import Grid, compute_cells, counting_sort, gather_int, gather_rows
+from .core.rates import compute_rates, equation_of_state, shepard_filter, step_bounds
+from .parts import build_parts
+from .scene import Particles, build_fluid, build_tank, constants, domain_box
+
+ROWS = ("x", "z", "u", "w", "rho", "up", "wp", "rhop")
+
+
+class SimulationError(RuntimeError):
+    """The run became unphysical (NaN, all particles lost); nothing is written."""
+
+
+class Simulation:
+    def __init__(self, cfg: dict):
+        self.cfg = cfg
+        self.k = k = constants(cfg)
+        self.parts = build_parts(cfg, k)
+        left_wall = all(not p.replaces_left_wall for p in self.parts)
+        bed_x0 = min([p.bed_x0 for p in self.parts if p.bed_x0 is not None], default=None)
+        walls = build_tank(cfg, k, left_wall=left_wall, bed_x0=bed_x0)
+        groups = [walls, build_fluid(cfg, k)]
+        for p in self.parts:
+            groups = p.edit_particles(groups)
+            extra = p.particles()
+            if extra is not None:
+                groups.append(extra)
+        P = Particles.concat(groups)
+        self.n = n = len(P.x)
+        self.S = np.zeros((len(ROWS), n))
+        self._S2 = np.empty_like(self.S)
+        for name, arr in (("x", P.x), ("z", P.z), ("u", P.u), ("w", P.w), ("rho", P.rho),
+                          ("up", P.u), ("wp", P.w), ("rhop", P.rho)):
+            self.S[ROWS.index(name)] = arr
+        self.kind = P.kind.astype(np.int32)
+        self.pid = np.arange(n, dtype=np.int64)
+        self._kind2 = np.empty_like(self.kind)
+        self._pid2 = np.empty_like(self.pid)
+        x_left = min(float(P.x.min()), 0.0)
+        box = domain_box(cfg, k, x_left=x_left)
+        self.grid = Grid(box[0], box[1], box[2], box[3], 2.0 * k.h)
+        self.cell = np.empty(n, np.int64)
+        self._cell2 = np.empty(n, np.int64)
+        self.perm = np.empty(n, np.int64)
+        self._count = np.empty(self.grid.ncell + 1, np.int64)
+        for name in ("p", "cs", "ax", "az", "drho", "xu", "xw", "mu", "rho_f"):
+            setattr(self, name, np.zeros(n))
+        self.alpha_d = alpha_d(k.h)
+        ph = cfg["physics"]
+        self.gx, self.gz = 0.0, -ph["g"]
+        self.shepard_every = ph["shepard_every"]
+        self.delta = ph["delta"]
+        self.integrator = ph["integrator"]
+        self.sync_every = ph["shepard_every"] or ph["sync_every"]
+        self.paddle_u = 0.0
+        self.paddle_w = 0.0
+        self.t = 0.0
+        self.step = 0
+        self.dt = 0.0
+        self.n_start = self.count_kinds()
+        self.wall_seconds = 0.0
+        # fluid beyond the innermost wall layer's centre has gone through a wall
+        self.tank_box = (-0.5 * k.dp if left_wall else x_left,
+                         cfg["tank"]["length"] + 0.5 * k.dp, -0.5 * k.dp)
+        for p in self.parts:
+            p.attach(self)
+
+    # ------------------------------------------------------------------ views
+    def row(self, name):
+        return self.S[ROWS.index(name)]
+
+    @property
+    def x(self):
+        return self.S[0]
+
+    @property
+    def z(self):
+        return self.S[1]
+
+    @property
+    def u(self):
+        return self.S[2]
+
+    @property
+    def w(self):
+        return self.S[3]
+
+    @property
+    def rho(self):
+        return self.S[4]
+
+    def count_kinds(self):
+        vals, cnt = np.unique(self.kind, return_counts=True)
+        return {kinds.NAMES[int(v)]: int(c) for v, c in zip(vals, cnt)}
+
+    # ------------------------------------------------------------------ stages
+    def sort(self):
+        g = self.grid
+        compute_cells(self.S[0], self.S[1], g.x0, g.z0, 1.0 / g.s, g.nx, g.nz, self.cell)
+        counting_sort(self.cell, g.ncell, self.perm, g.cell_start, self._count)
+        gather_rows(self.S, self.perm, self._S2)
+        self.S, self._S2 = self._S2, self.S
+        gather_int(self.kind, self.perm, self._kind2)
+        self.kind, self._kind2 = self._kind2, self.kind
+        gather_int(self.pid, self.perm, self._pid2)
+        self.pid, self._pid2 = self._pid2, self.pid
+        gather_int(self.cell, self.perm, self._cell2)
+        self.cell, self._cell2 = self._cell2, self.cell
+
+    def eos(self):
+        equation_of_state(self.S[4], self.k.rho0, self.k.c0, self.p, self.cs)
+
+    def rates(self):
+        g, k, S = self.grid, self.k, self.S
+        compute_rates(S[0], S[1], S[2], S[3], S[4], self.p, self.cs, self.kind, self.cell,
+                      g.cell_start, g.nx, g.nz, k.h, k.mass, k.alpha, k.eps, self.alpha_d,
+                      self.delta, k.c0, self.gz, self.ax, self.az, self.drho, self.xu, self.xw, self.mu)
+
+    def time_step(self):
+        k = self.k
+        amax, mmax = step_bounds(self.ax, self.az, self.mu, self.kind, self.gx, self.gz)
+        dt_f = math.sqrt(k.h / amax) if amax > 0 else math.inf
+        dt_cv = k.h / (k.c0 + mmax)
+        return k.cfl * min(dt_f, dt_cv)
+
+    def advance(self):
+        """One time step; returns dt."""
+        S = self.S
+        euler = False
+        if self.shepard_every and self.step > 0 and self.step % self.shepard_every == 0:
+            g, k = self.grid, self.k
+            shepard_filter(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz,
+                           k.h, self.alpha_d, self.rho_f)
+            if self.integrator == "kdk":
+                S[7] += self.rho_f - S[4]  # shift the half-step density by the same amount
+            S[4][:] = self.rho_f
+            euler = True
+        elif self.step % self.sync_every == 0:
+            euler = True
+        self.eos()
+        return euler
+
+    def integrate(self, euler):
+        S, k = self.S, self.k
+        for p in self.parts:
+            p.before_forces(self, self.t)
+        self.rates()
+        for p in self.parts:
+            p.add_forces(self, self.t)
+        dt = self.time_step()
+        if self.integrator == "kdk":
+            kdk_step(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], self.kind, self.ax,
+                     self.az, self.drho, self.xu, self.xw, dt, self.dt, self.gx, self.gz,
+                     k.rho0, self.paddle_u, self.paddle_w)
+        else:
+            verlet_step(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], self.kind, self.ax,
+                        self.az, self.drho, self.xu, self.xw, dt, euler or self.step == 0,
+                        self.gx, self.gz, k.rho0, self.paddle_u, self.paddle_w)
+        for p in self.parts:
+            p.after_step(self, self.t, dt)
+        self.dt = dt
+        self.t += dt
+        self.step += 1
+        return dt
+
+
+class Recorder:
+    """Samples the probes at a fixed interval and keeps the series in memory."""
+
+    def __init__(self, sim: Simulation, t_end: float, every: float, snapshot_every=None):
+        cfg = sim.cfg["probes"]
+        self.sim = sim
+        self.every = every
+        self.gauge_ids = [g["id"] for g in cfg["gauges"]]
+        self.gx = np.array([g["x"] for g in cfg["gauges"]], float)
+        self.point_ids = [p["id"] for p in cfg["points"]]
+        self.px = np.array([p["x"] for p in cfg["points"]], float)
+        self.pz = np.array([p["z"] for p in cfg["points"]], float)
+        n_time = int(math.floor(t_end / every + 1e-9)) + 2
+        self.series = pr.empty_series(n_time, len(self.gx), len(self.px))
+        self.part_series = {}
+        self.n = 0
+        self.next_t = 0.0
+        self.snapshot_every = snapshot_every
+        self.next_snap = 0.0
+        self.snaps = []
+        k = sim.k
+        self.ztop = sim.cfg["tank"]["height"] + 2 * k.h
+        self.dz = sim.cfg["probes"]["gauge_dz_over_dp"] * k.dp
+        self._eta = np.empty(len(self.gx))
+        self._u = np.empty(len(self.px))
+        self._w = np.empty(len(self.px))
+        self._p = np.empty(len(self.px))
+
+    def due(self, t):
+        return t >= self.next_t - 1e-12
+
+    def sample(self):
+        sim, k, g = self.sim, self.sim.k, self.sim.grid
+        S = sim.S
+        i = self.n
+        if i >= self.series["time"].shape[0]:
+            self._grow()
+        self.series["time"][i] = sim.t
+        if len(self.gx):
+            pr.sample_gauges(self.gx, self.ztop, -0.5 * k.dp, self.dz, S[0], S[1], S[4],
+                             sim.kind, g.cell_start, g.x0, g.z0, 1.0 / g.s, g.nx, g.nz, k.h,
+                             k.mass, sim.alpha_d, self._eta)
+            self.series["eta"][i] = self._eta - k.depth
+        if len(self.px):
+            pr.sample_points(self.px, self.pz, S[0], S[1], S[2], S[3], sim.p, S[4], sim.kind,
+                             g.cell_start, g.x0, g.z0, 1.0 / g.s, g.nx, g.nz, k.h, k.mass,
+                             sim.alpha_d, self._u, self._w, self._p)
+            self.series["u"][i] = self._u
+            self.series["w"][i] = self._w
+            self.series["p"][i] = self._p
+        xmin, xmax, zmin = sim.tank_box
+        d = pr.diagnostics(S[0], S[1], S[2], S[3], S[4], sim.kind, xmin, xmax, zmin, k.mass)
+        (mean, smax, rmin, rmax, ek, ez, nout, front, bad) = d
+        for name, v in zip(("fluid_speed_mean", "fluid_speed_max", "fluid_rho_min",
+                            "fluid_rho_max", "kinetic_energy", "potential_energy",
+                            "n_outside", "front_x", "dt"),
+                           (mean, smax, rmin, rmax, ek, ez * k.g, nout, front, sim.dt)):
+            self.series[name][i] = v
+        for p in sim.parts:
+            for name, v in p.sample(sim).items():
+                arr = self.part_series.setdefault(
+                    name, np.full(self.series["time"].shape[0], np.nan))
+                arr[i] = v
+        self.n += 1
+        self.next_t += self.every
+        if bad:
+            raise SimulationError(f"non-finite particle state at t = {sim.t:.6g} s "
+                                  f"(step {sim.step}, dt = {sim.dt:.3g} s)")
+
+    def _grow(self):
+        for key, arr in self.series.items():
+            pad = np.full((arr.shape[0],) + arr.shape[1:], np.nan)
+            self.series[key] = np.concatenate([arr, pad])
+        for key, arr in self.part_series.items():
+            self.part_series[key] = np.concatenate([arr, np.full(arr.shape[0], np.nan)])
+
+    def snapshot_due(self, t):
+        return self.snapshot_every is not None and t >= self.next_snap - 1e-12
+
+    def snapshot(self):
+        sim = self.sim
+        order = np.argsort(sim.pid)
+        S = sim.S
+        self.snaps.append({
+            "time": sim.t,
+            "x": S[0][order].astype(np.float32), "z": S[1][order].astype(np.float32),
+            "u": S[2][order].astype(np.float32), "w": S[3][order].astype(np.float32),
+            "rho": S[4][order].astype(np.float32), "p": sim.p[order].astype(np.float32),
+            "kind": sim.kind[order].astype(np.int8),
+        })
+        self.next_snap += self.snapshot_every
+
+    def trimmed(self):
+        n = self.n
+        out = {k: v[:n] for k, v in self.series.items()}
+        out.update({k: v[:n] for k, v in self.part_series.items()})
+        return out
+
+
+def run(sim: Simulation, t_end: float, recorder: Recorder, progress_every=10.0,
+        log=sys.stderr):
+    """Advance ``sim`` to ``t_end``, sampling with ``recorder``; prints progress lines."""
+    t0 = _time.perf_counter()
+    last = t0
+    steps0 = sim.step
+    while True:
+        sim.sort()
+        euler = sim.advance()
+        if recorder.due(sim.t):
+            recorder.sample()
+        if recorder.snapshot_due(sim.t):
+            recorder.snapshot()
+        if sim.t >= t_end - 1e-12:
+            break
+        sim.integrate(euler)
+        now = _time.perf_counter()
+        if progress_every and now - last >= progress_every:
+            last = now
+            el = now - t0
+            rate = sim.n * (sim.step - steps0) / el
+            eta = el * (t_end - sim.t) / max(sim.t, 1e-12) if sim.t > 0 else float("nan")
+            print(f"[sph] t = {sim.t:8.4f} / {t_end:g} s  step {sim.step:8d}  "
+                  f"dt = {sim.dt:.3e} s  {rate / 1e6:6.2f} M particle-steps/s  "
+                  f"elapsed {el:7.1f} s  remaining ~{eta:7.1f} s", file=log, flush=True)
+    sim.wall_seconds += _time.perf_counter() - t0
+    return sim

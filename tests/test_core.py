@@ -1,0 +1,70 @@
+"""Kernel, neighbour search and equation of state: the core the rest stands on."""
+import math
+
+import numpy as np
+import pytest
+from scipy import integrate
+
+from sph.core.kernel import alpha_d, wendland_f, wendland_w
+from sph.core.neighbours import Grid, neighbour_lists
+from sph.core.rates import equation_of_state
+
+
+def test_wendland_kernel_integrates_to_one():
+    h = 0.017
+    val, _ = integrate.quad(lambda r: 2 * math.pi * r * wendland_w(r / h, alpha_d(h)), 0, 2 * h)
+    assert val == pytest.approx(1.0, abs=1e-10)
+
+
+def test_wendland_gradient_matches_finite_difference():
+    h = 0.02
+    ad = alpha_d(h)
+    for q in (0.1, 0.5, 1.0, 1.5, 1.9):
+        r = q * h
+        e = 1e-7 * h
+        dwdr = (wendland_w((r + e) / h, ad) - wendland_w((r - e) / h, ad)) / (2 * e)
+        # grad W = r_vec F  =>  dW/dr = r F
+        assert r * wendland_f(q, ad, h) == pytest.approx(dwdr, rel=1e-6)
+    assert wendland_w(2.0, ad) == 0.0 and wendland_f(2.0, ad, h) == 0.0
+
+
+def test_lattice_sum_of_kernel_is_near_one():
+    """On a square lattice sum_j W dp^2 = 1 within the kernel's discretisation error."""
+    dp, h = 0.01, 0.017
+    ad = alpha_d(h)
+    idx = np.arange(-5, 6)
+    X, Z = np.meshgrid(idx * dp, idx * dp)
+    q = np.hypot(X, Z).ravel() / h
+    s = sum(wendland_w(v, ad) for v in q) * dp * dp
+    assert s == pytest.approx(1.0, abs=0.01)
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_cell_list_finds_exactly_the_brute_force_neighbours(seed):
+    rng = np.random.default_rng(seed)
+    n = 600
+    x = rng.uniform(-0.1, 1.0, n)
+    z = rng.uniform(-0.1, 0.5, n)
+    # a few particles outside the grid, which the search clamps into edge cells
+    x[:5] = [-0.5, 1.7, 0.3, 0.2, -0.3]
+    z[:5] = [0.1, 0.2, 0.9, -0.4, 1.2]
+    radius = 0.06
+    grid = Grid(-0.1, -0.1, 1.0, 0.5, radius)
+    got = neighbour_lists(x, z, grid, radius)
+    d2 = (x[:, None] - x[None, :]) ** 2 + (z[:, None] - z[None, :]) ** 2
+    for i in range(n):
+        want = set(np.flatnonzero((d2[i] < radius ** 2)).tolist()) - {i}
+        assert got[i] == want, i
+
+
+def test_tait_equation_of_state():
+    rho0, c0 = 1000.0, 17.0
+    rho = np.array([1000.0, 1001.0, 1010.0])
+    p = np.empty(3)
+    cs = np.empty(3)
+    equation_of_state(rho, rho0, c0, p, cs)
+    b = rho0 * c0 ** 2 / 7
+    np.testing.assert_allclose(p, b * ((rho / rho0) ** 7 - 1), rtol=1e-12)
+    np.testing.assert_allclose(cs, c0 * (rho / rho0) ** 3, rtol=1e-12)
+    # linearised: dp/drho = c0^2 at rho0
+    assert (p[1] - p[0]) / 1.0 == pytest.approx(c0 ** 2, rel=0.01)
