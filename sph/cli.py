@@ -77,3 +77,9 @@ def main(argv=None) -> int:
     except ConfigError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
+    except Exception as e:  # noqa: BLE001 - a failed run says why and writes nothing
+        from .solver import SimulationError
+        if isinstance(e, SimulationError):
+            print(f"error: simulation failed: {e}; no output was written", file=sys.stderr)
+            return 1
+        raise

@@ -158,7 +158,9 @@ SCHEMA = Dict({
         "dp": Num(0.01, 0.001, 0.1, lo_open=True, doc="particle spacing [m]"),
     }),
     "physics": Dict({
-        "h_over_dp": Num(1.7, 1.2, 2.5, doc="smoothing length h / dp"),
+        "h_over_dp": Num(2.0, 1.2, 2.5,
+                         doc="smoothing length h / dp (2.0: still water measured at rest; "
+                             "the slides' 1.7 drifts, see README)"),
         "kappa": Num(10.0, 5.0, 40.0, doc="c0 = kappa sqrt(g depth_ref)"),
         "depth_ref": Num(None, 0.0, 100.0, lo_open=True, nullable=True,
                          doc="depth for c0 [m]; null: the fluid block's depth"),
@@ -169,9 +171,9 @@ SCHEMA = Dict({
         "cfl": Num(0.2, 0.0, 0.3, lo_open=True,
                    doc="CFL number of the variable step (Verlet: 0.3 is the stable bound "
                        "measured here)"),
-        "delta": Num(0.0, 0.0, 0.5,
-                     doc="density diffusion coefficient (0: off, the slides' scheme; 0.1 is "
-                         "usual; Molteni-Colagrossi with Fourtakas' hydrostatic correction)"),
+        "delta": Num(0.1, 0.0, 0.5,
+                     doc="density diffusion coefficient (0: off, the slides' scheme; 0.1: "
+                         "default, measured in still water; Molteni-Colagrossi with Fourtakas' hydrostatic correction)"),
         "shepard_every": Num(30, 0, 10000, integer=True,
                              doc="Shepard density filter interval in steps (0: off)"),
         "integrator": Str("kdk", choices=("kdk", "verlet"),

@@ -257,6 +257,10 @@ class Recorder:
         if bad:
             raise SimulationError(f"non-finite particle state at t = {sim.t:.6g} s "
                                   f"(step {sim.step}, dt = {sim.dt:.3g} s)")
+        if smax > k.c0:
+            raise SimulationError(
+                f"a fluid particle moves at {smax:.3g} m/s, faster than c0 = {k.c0:.3g} m/s, "
+                f"at t = {sim.t:.6g} s (step {sim.step}): the run has blown up")
 
     def _grow(self):
         for key, arr in self.series.items():

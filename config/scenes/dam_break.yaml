@@ -9,7 +9,8 @@ resolution:
   dp: 0.00365          # a / dp = 40
 
 physics:
-  h_over_dp: 1.7
+  h_over_dp: 2.0      # the slides use 1.7; 2.0 + delta keeps still water at rest (README)
+  delta: 0.1          # density diffusion (Fourtakas et al. 2019); 0 is the slides' scheme
   kappa: 10.0          # c0 = 10 sqrt(g 2a)
   alpha: 0.01
   eps: 0.5
@@ -18,7 +19,7 @@ physics:
 
 tank:
   length: 0.584        # 4a
-  height: 0.438        # 3a
+  height: 0.730        # 5a: high enough that the return-flow jet stays in the tank
 
 fluid:
   x0: 0.0

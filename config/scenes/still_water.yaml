@@ -8,7 +8,8 @@ resolution:
   dp: 0.01
 
 physics:
-  h_over_dp: 1.7
+  h_over_dp: 2.0      # the slides use 1.7; 2.0 + delta keeps still water at rest (README)
+  delta: 0.1          # density diffusion (Fourtakas et al. 2019); 0 is the slides' scheme
   kappa: 10.0
   alpha: 0.01
   eps: 0.5
