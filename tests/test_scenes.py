@@ -11,6 +11,7 @@ import pytest
 import xarray as xr
 
 from sph.analysis.dambreak import front_errors
+from sph.analysis.still_water import metrics
 from sph.cli import main
 
 SCENES = "config/scenes"
@@ -26,25 +27,17 @@ def still_water(tmp_path_factory):
 
 
 def test_still_water_stays_hydrostatic(still_water):
-    ds = xr.open_dataset(still_water / "probes.nc")
-    d, rho0, g = 0.30, 1000.0, 9.81
-    h = ds.attrs["h_m"]
-    late = ds["time"].values > 2.0
-    deep = (d - ds["probe_z"].values) > 2 * h
-    assert deep.sum() >= 4
-    p = ds["p"].values[late][:, deep]
-    p_theory = rho0 * g * (d - ds["probe_z"].values[deep])
-    rms = np.sqrt(np.mean((p - p_theory) ** 2, axis=0)) / p_theory
-    assert np.all(rms < 0.03), rms
+    m = metrics(xr.open_dataset(still_water / "probes.nc"))
+    assert len(m) >= 4
+    assert np.all(m["p_rms_rel"] < 0.03), m
 
 
 def test_still_water_stays_at_rest(still_water):
     ds = xr.open_dataset(still_water / "probes.nc")
-    late = ds["time"].values > 2.0
-    assert ds["fluid_speed_mean"].values[late].max() < 3e-3
-    assert ds["fluid_speed_max"].values[late].max() < 2e-2
-    eta = ds["eta"].values[late]
-    assert np.all(np.abs(eta) < 0.5 * ds.attrs["dp_m"])
+    m = metrics(ds)
+    assert m["speed_mean_max_m_s"].iloc[0] < 3e-3
+    assert m["speed_max_m_s"].iloc[0] < 2e-2
+    assert m["surface_dev_max_m"].iloc[0] < 0.5 * ds.attrs["dp_m"]
 
 
 def test_still_water_keeps_every_particle(still_water):

@@ -19,7 +19,7 @@ physics:
 
 tank:
   length: 0.584        # 4a
-  height: 0.730        # 5a: high enough that the return-flow jet stays in the tank
+  height: 1.168        # 8a: the return-flow jet climbs the left wall past 5a (measured)
 
 fluid:
   x0: 0.0

@@ -1,0 +1,21 @@
+rule table_still_water:
+    input:
+        probes=f"{RESULTS}/runs/still_water/probes.nc",
+    output:
+        csv=f"{RESULTS}/tables/still_water.csv",
+    log:
+        f"{RESULTS}/logs/table_still_water.log",
+    script:
+        "../scripts/table_still_water.py"
+
+
+rule table_runs:
+    """Cost of every run: particles, steps, wall seconds, particle-steps per second."""
+    input:
+        expand("{res}/runs/{scene}/summary.json", res=RESULTS, scene=list(config["scenes"])),
+    output:
+        csv=f"{RESULTS}/tables/runs.csv",
+    log:
+        f"{RESULTS}/logs/table_runs.log",
+    script:
+        "../scripts/table_runs.py"
