@@ -18,6 +18,7 @@ import numpy as np
 
 from ._numba import njit, njit_parallel, prange
 from .core.kernel import wendland_w
+from .core.neighbours import cell_window, point_cell
 
 _FLUID = 0
 
@@ -25,15 +26,11 @@ _FLUID = 0
 @njit(inline="always")
 def _fraction(px, pz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz, h, mass,
               alpha_d):
-    cx = int(math.floor((px - x0) * inv_s))
-    cz = int(math.floor((pz - z0) * inv_s))
-    cx = min(max(cx, 0), nx - 1)
-    cz = min(max(cz, 0), nz - 1)
+    xa, xb, za, zb = cell_window(point_cell(px, pz, x0, z0, inv_s, nx, nz), nx, nz)
     r2max = 4.0 * h * h
     s = 0.0
-    for rz in range(max(cz - 1, 0), min(cz + 2, nz)):
-        for j in range(cell_start[rz * nx + max(cx - 1, 0)],
-                       cell_start[rz * nx + min(cx + 1, nx - 1) + 1]):
+    for rz in range(za, zb):
+        for j in range(cell_start[rz * nx + xa], cell_start[rz * nx + xb + 1]):
             if kind[j] != _FLUID:
                 continue
             dx = px - x[j]
@@ -74,15 +71,13 @@ def sample_points(px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, n
     """Shepard-interpolated u, w [m/s] and p [Pa] at each probe (NaN if not under water)."""
     r2max = 4.0 * h * h
     for k in prange(px.shape[0]):
-        cx = min(max(int(math.floor((px[k] - x0) * inv_s)), 0), nx - 1)
-        cz = min(max(int(math.floor((pz[k] - z0) * inv_s)), 0), nz - 1)
+        xa, xb, za, zb = cell_window(point_cell(px[k], pz[k], x0, z0, inv_s, nx, nz), nx, nz)
         su = 0.0
         sw = 0.0
         sp = 0.0
         s = 0.0
-        for rz in range(max(cz - 1, 0), min(cz + 2, nz)):
-            for j in range(cell_start[rz * nx + max(cx - 1, 0)],
-                           cell_start[rz * nx + min(cx + 1, nx - 1) + 1]):
+        for rz in range(za, zb):
+            for j in range(cell_start[rz * nx + xa], cell_start[rz * nx + xb + 1]):
                 if kind[j] != _FLUID:
                     continue
                 dx = px[k] - x[j]

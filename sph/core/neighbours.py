@@ -34,6 +34,26 @@ class Grid:
         return self.x0, self.z0, 1.0 / self.s, self.nx, self.nz
 
 
+@njit(inline="always")
+def cell_window(c, nx, nz):
+    """Columns xa..xb and rows za..zb-1 of the 3 x 3 cells around cell c, clipped to the grid."""
+    cx = c % nx
+    cz = c // nx
+    xa = cx - 1 if cx > 0 else 0
+    xb = cx + 1 if cx < nx - 1 else nx - 1
+    za = cz - 1 if cz > 0 else 0
+    zb = cz + 2 if cz < nz - 1 else nz
+    return xa, xb, za, zb
+
+
+@njit(inline="always")
+def point_cell(px, pz, x0, z0, inv_s, nx, nz):
+    """Cell of the point (px, pz), clamped into the grid."""
+    cx = min(max(int(math.floor((px - x0) * inv_s)), 0), nx - 1)
+    cz = min(max(int(math.floor((pz - z0) * inv_s)), 0), nz - 1)
+    return cz * nx + cx
+
+
 @njit_parallel
 def compute_cells(x, z, x0, z0, inv_s, nx, nz, cell):
     """Cell index of every particle, clamped into the grid."""

@@ -20,6 +20,7 @@ import math
 
 from .._numba import njit, njit_parallel, prange
 from .kernel import wendland_f, wendland_w
+from .neighbours import cell_window
 
 # kinds as literals so that the jitted loops see compile-time constants
 _FLUID = 0
@@ -68,13 +69,7 @@ def compute_rates(x, z, u, w, rho, p, cs, kind, cell, cell_start, nx, nz,
     hyd = gz / (c0 * c0)  # d rho^H / dz divided by rho: rho^H_i - rho^H_j = rho hyd (z_i - z_j)
     for i in prange(n):
         ki = kind[i]
-        c = cell[i]
-        cx = c % nx
-        cz = c // nx
-        xa = cx - 1 if cx > 0 else 0
-        xb = cx + 1 if cx < nx - 1 else nx - 1
-        za = cz - 1 if cz > 0 else 0
-        zb = cz + 2 if cz < nz - 1 else nz
+        xa, xb, za, zb = cell_window(cell[i], nx, nz)
         xi = x[i]
         zi = z[i]
         ui = u[i]
@@ -173,13 +168,7 @@ def shepard_filter(x, z, rho, kind, cell, cell_start, nx, nz, h, alpha_d, out):
         if kind[i] != _FLUID:
             out[i] = rho[i]
             continue
-        c = cell[i]
-        cx = c % nx
-        cz = c // nx
-        xa = cx - 1 if cx > 0 else 0
-        xb = cx + 1 if cx < nx - 1 else nx - 1
-        za = cz - 1 if cz > 0 else 0
-        zb = cz + 2 if cz < nz - 1 else nz
+        xa, xb, za, zb = cell_window(cell[i], nx, nz)
         num = 0.0
         den = 0.0
         for rz in range(za, zb):
