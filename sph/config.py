@@ -235,9 +235,16 @@ def parse_override(text: str):
     return k.strip(), yaml.safe_load(v)
 
 
+def _with_parts():
+    """The schema with every registered part's section under ``parts``."""
+    from .parts import REGISTRY, piston, sponge  # noqa: F401  (registers the parts)
+    SCHEMA.fields["parts"] = Dict({name: cls.schema for name, cls in REGISTRY.items()})
+    return SCHEMA
+
+
 def validate(raw: dict) -> dict:
     """Fill defaults, refuse unknown keys and out-of-range values, then check physics."""
-    cfg = SCHEMA.check("", raw)
+    cfg = _with_parts().check("", raw)
     check_physics(cfg)
     return cfg
 
@@ -295,8 +302,9 @@ def load_scene(path: str | Path, overrides: list[str] | tuple = (), **direct) ->
     return validate(raw)
 
 
-def describe_keys(node=SCHEMA, prefix="") -> list[str]:
+def describe_keys(node=None, prefix="") -> list[str]:
     """One line per key: dotted name, allowed range, default, doc."""
+    node = _with_parts() if node is None else node
     lines = []
     for name, sub in node.fields.items():
         key = f"{prefix}{name}"

@@ -16,7 +16,10 @@ from scipy.optimize import brentq
 G = 9.81
 
 
-class WaveError(ValueError):
+from .config import ConfigError  # noqa: E402
+
+
+class WaveError(ConfigError):
     """A wave the tank cannot make: blocked by the current, or past the breaking limit."""
 
 

@@ -1,0 +1,157 @@
+"""Piston wavemaker with active absorption (DESIGN 3.3; slides "Wave making").
+
+A column of wall particles (kind ``paddle``) with its face at x = X_w(t) moves with
+
+    seed:           V_w = (omega/Q) [2 eta - eta_w + D_ev(x_g) X_hp] - Xbar / tau_d
+    no_evanescent:  V_w = (omega/Q) [2 eta - eta_w]                   - Xbar / tau_d
+    shallow_water:  V_w = sqrt(g/d) [2 eta - eta_w]                   - Xbar / tau_d
+    off:            V_w = (omega/Q) eta                 (no absorption, no drift control)
+
+eta(t) = (H/2) cos(omega t) r(t) is the target at the paddle, r a half-cosine ramp over
+``ramp_periods`` periods; eta_w is the elevation measured by a gauge moving with the paddle,
+``gauge_offset_dp`` spacings in front of its face (3 dp: closer, the truncated kernel reads low;
+further, the phase lag re-reflects). Q = 4 sinh^2(kd) / (2kd + sinh 2kd).
+
+Guard against drift (why the slides' law needs it): the D_ev X_w term feeds back a steady
+offset that makes no evanescent wave, so taken literally X_w grows exponentially. Here the
+term acts on X_hp, X_w high-passed with time constant ``highpass_periods`` T (first order),
+and D_ev is evaluated at the gauge distance, D_ev(x_g) = sum_n c_n exp(-k_n x_g). The
+absorbing laws also creep with the Stokes-drift flux and any gauge bias; a slow restoring
+term -Xbar/tau_d (Xbar: X_w low-passed over tau_d = ``drift_periods`` T) and a hard stroke
+limit bound X_w. The mean paddle position is written to probes.nc (``paddle_x_mean``).
+The gauge's own slow mean (low-passed over tau_d) is taken out of eta_w: the tank's still
+water level creeps by a few mm over tens of seconds (measured, README), and a bias b read as a
+wave drives the paddle at -gain b, which pinned it to its stroke limit at dp = 0.02 m.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .. import theory
+from ..config import Bool, ConfigError, Dict, Num, Str  # noqa: F401
+from ..core import kinds
+from ..probes import sample_gauges
+from ..scene import hydrostatic_density, lattice, make
+from . import Part, register
+
+SCHEMA = Dict({
+    "H": Num(0.0234, 0.0, 1.0, lo_open=True, doc="target wave height at the paddle [m]"),
+    "T": Num(1.0, 0.2, 20.0, doc="wave period [s]"),
+    "ramp_periods": Num(2.0, 0.0, 20.0, doc="start-up ramp length in periods"),
+    "absorption": Str("seed", choices=("seed", "no_evanescent", "shallow_water", "off"),
+                      doc="active absorption law"),
+    "gauge_offset_dp": Num(3.0, 1.0, 10.0, doc="paddle gauge distance from the face, in dp"),
+    "evanescent_terms": Num(20, 1, 200, integer=True, doc="terms of the evanescent sum"),
+    "highpass_periods": Num(2.5, 0.5, 20.0, doc="high-pass time constant of X_w in the "
+                                                  "D_ev term, in periods"),
+    "drift_periods": Num(15.0, 2.0, 200.0, doc="drift restoring time constant, in periods"),
+    "stroke_limit": Num(None, 0.0, 5.0, lo_open=True, nullable=True,
+                        doc="largest |X_w| [m]; null: 4 x the linear stroke amplitude"),
+    "at_rest": Bool(False, doc="keep the paddle still (current-alone scenes)"),
+}, optional=True, doc="piston wavemaker at x = 0")
+
+
+@register
+class Piston(Part):
+    name = "piston"
+    schema = SCHEMA
+    replaces_left_wall = True
+    series_meta = {
+        "paddle_x": ("paddle face position X_w", "m"),
+        "paddle_x_mean": ("paddle position low-passed over the drift time constant", "m"),
+        "paddle_u": ("paddle velocity V_w", "m s-1"),
+        "paddle_eta": ("elevation at the paddle-face gauge eta_w", "m"),
+        "paddle_eta_mean": ("slow mean of eta_w removed from the absorption law", "m"),
+        "paddle_eta_target": ("target elevation eta at the paddle (ramped)", "m"),
+    }
+
+    def __init__(self, cfg, k):
+        super().__init__(cfg, k)
+        c = cfg["parts"]["piston"]
+        self.c = c
+        d = k.depth
+        self.d = d
+        self.omega = 2 * math.pi / c["T"]
+        self.kw = theory.check_wave(c["H"], c["T"], d, 0.0, k.g)
+        self.Q = theory.piston_transfer(self.kw, d)
+        stroke_amp = 0.5 * c["H"] / self.Q
+        self.stroke_limit = c["stroke_limit"] or 4.0 * stroke_amp
+        self.x_gauge = c["gauge_offset_dp"] * k.dp
+        self.D_ev = theory.evanescent_sum(self.omega, d, c["evanescent_terms"], self.x_gauge,
+                                          k.g)
+        self.gain = math.sqrt(k.g / d) if c["absorption"] == "shallow_water" else self.omega / self.Q
+        self.tau_hp = c["highpass_periods"] * c["T"]
+        self.tau_d = c["drift_periods"] * c["T"]
+        nl = k.wall_layers
+        # the bed must reach under the paddle's travel
+        self.bed_x0 = -nl * k.dp - math.ceil((self.stroke_limit + 2 * k.h) / k.dp) * k.dp
+        self.X = 0.0        # face position
+        self.X_lp_hp = 0.0  # low-pass state for the high-pass filter
+        self.X_mean = 0.0   # drift low-pass
+        self.V = 0.0
+        self.eta_w = 0.0
+        self.eta_w_mean = 0.0
+        self.eta_t = 0.0
+        self._g = np.zeros(1)
+        self._eta = np.zeros(1)
+
+    def particles(self):
+        k = self.k
+        nl = k.wall_layers
+        x, z = lattice(-nl * k.dp, 0.0, 0.0, self.cfg["tank"]["height"], k.dp)
+        return make(x, z, kinds.PADDLE, hydrostatic_density(z, self.d, k))
+
+    def target(self, t):
+        c = self.c
+        tr = c["ramp_periods"] * c["T"]
+        r = 1.0 if t >= tr or tr == 0 else 0.5 * (1 - math.cos(math.pi * t / tr))
+        return 0.5 * c["H"] * math.cos(self.omega * t) * r
+
+    def measure(self, sim):
+        g, k = sim.grid, sim.k
+        self._g[0] = self.X + self.x_gauge
+        ztop = self.d + 4 * self.c["H"] + 2 * k.h
+        sample_gauges(self._g, ztop, -0.5 * k.dp, 0.25 * k.dp, sim.S[0], sim.S[1], sim.S[4],
+                      sim.kind, g.cell_start, g.x0, g.z0, 1.0 / g.s, g.nx, g.nz, k.h, k.mass,
+                      sim.alpha_d, self._eta)
+        e = self._eta[0] - self.d
+        return 0.0 if not math.isfinite(e) else e
+
+    def before_forces(self, sim, t):
+        c = self.c
+        if c["at_rest"]:
+            self.V = 0.0
+            sim.paddle_u = 0.0
+            return
+        self.eta_t = eta = self.target(t)
+        mode = c["absorption"]
+        if mode == "off":
+            V = self.omega / self.Q * eta
+        else:
+            self.eta_w = self.measure(sim)
+            V = self.gain * (2 * eta - (self.eta_w - self.eta_w_mean))
+            if mode == "seed":
+                V += self.gain * self.D_ev * (self.X - self.X_lp_hp)
+            V -= self.X_mean / self.tau_d
+        # hard stroke limit: never drive further out
+        if (self.X >= self.stroke_limit and V > 0) or (self.X <= -self.stroke_limit and V < 0):
+            V = 0.0
+        self.V = V
+        sim.paddle_u = V
+
+    def after_step(self, sim, t, dt):
+        self.X += dt * self.V
+        self.X_lp_hp += dt / self.tau_hp * (self.X - self.X_lp_hp)
+        self.X_mean += dt / self.tau_d * (self.X - self.X_mean)
+        if self.c["absorption"] != "off":
+            self.eta_w_mean += dt / self.tau_d * (self.eta_w - self.eta_w_mean)
+
+    def sample(self, sim):
+        return {"paddle_x": self.X, "paddle_x_mean": self.X_mean, "paddle_u": self.V,
+                "paddle_eta": self.eta_w, "paddle_eta_mean": self.eta_w_mean,
+                "paddle_eta_target": self.eta_t}
+
+    def state(self):
+        return {k: getattr(self, k) for k in ("X", "X_lp_hp", "X_mean", "V", "eta_w_mean")}

@@ -1,0 +1,75 @@
+"""Wave analysis on synthetic signals with known answers (DESIGN 5)."""
+import math
+
+import numpy as np
+import pytest
+
+from sph import theory
+from sph.analysis.waves import (harmonic_fit, reflection, velocity_stats,
+                                wavelength_from_phases)
+
+T, D = 1.0, 0.30
+W = 2 * math.pi / T
+
+
+def synthetic_gauges(x, t, H_i, Kr, U, phase_r=0.7, noise=0.0, seed=0):
+    kI = theory.wavenumber(W, D, U)
+    kR = theory.wavenumber(W, D, -U)
+    rng = np.random.default_rng(seed)
+    eta = (H_i / 2 * np.cos(kI * x[None, :] - W * t[:, None])
+           + Kr * H_i / 2 * np.cos(-kR * x[None, :] - W * t[:, None] + phase_r)
+           + 0.1 * H_i / 2 * np.cos(2 * (kI * x[None, :] - W * t[:, None])))
+    return eta + noise * rng.standard_normal(eta.shape)
+
+
+def test_harmonic_fit_recovers_amplitudes_on_uneven_samples():
+    rng = np.random.default_rng(1)
+    t = np.sort(rng.uniform(0, 10, 800))
+    y = 0.003 + 0.0117 * np.cos(W * t - 0.4) + 0.002 * np.cos(2 * W * t + 1.0)
+    a0, B = harmonic_fit(t, y, W)
+    assert a0 == pytest.approx(0.003, abs=1e-9)
+    assert 2 * abs(B[0]) == pytest.approx(0.0234, rel=1e-9)
+    assert np.angle(B[0]) == pytest.approx(-0.4, abs=1e-9)
+    assert abs(B[1]) == pytest.approx(0.002, rel=1e-9)
+
+
+@pytest.mark.parametrize("U", [0.0, 0.08, -0.08, 0.10])
+def test_three_gauge_reflection_recovers_kr(U):
+    x = np.array([4.119, 4.256, 4.462])
+    t = np.arange(0, 10, 0.025)
+    eta = synthetic_gauges(x, t, 0.0234, 0.100, U, noise=2e-4)
+    B = [harmonic_fit(t, eta[:, p], W)[1][0] for p in range(3)]
+    r = reflection(x, B, W, D, U)
+    assert r["Kr"] == pytest.approx(0.100, abs=0.002)
+    assert r["H_incident"] == pytest.approx(0.0234, rel=0.01)
+
+
+def test_still_water_wavenumber_misreads_kr_on_a_current():
+    """Why the incident and reflected wavenumbers must be apart: with k(U=0) the same
+    signal at U = 0.1 m/s is analysed wrongly."""
+    x = np.array([4.119, 4.256, 4.462])
+    t = np.arange(0, 10, 0.025)
+    eta = synthetic_gauges(x, t, 0.0234, 0.100, 0.10)
+    B = [harmonic_fit(t, eta[:, p], W)[1][0] for p in range(3)]
+    assert abs(reflection(x, B, W, D, 0.0)["Kr"] - 0.100) > 0.01
+
+
+def test_wavelength_from_gauge_phases():
+    x = np.linspace(1.0, 4.5, 12)
+    t = np.arange(0, 10, 0.025)
+    for U in (0.0, 0.08):
+        eta = synthetic_gauges(x, t, 0.0234, 0.0, U)
+        B = [harmonic_fit(t, eta[:, p], W)[1][0] for p in range(len(x))]
+        L = wavelength_from_phases(x, B)
+        assert L == pytest.approx(2 * math.pi / theory.wavenumber(W, D, U), rel=1e-6)
+
+
+def test_velocity_stats_crest_trough_and_mean():
+    t = np.arange(0, 20, 0.025)
+    eta = 0.0117 * np.cos(W * t - 0.3)
+    u = 0.08 + 0.05 * np.cos(W * t - 0.3) + 0.005 * np.cos(2 * (W * t - 0.3))
+    s = velocity_stats(t, u, eta, W, 5.0, 15.0)
+    assert s["mean"] == pytest.approx(0.08, abs=1e-6)
+    assert s["crest"] == pytest.approx(0.08 + 0.05 + 0.005, abs=2e-3)
+    assert s["trough"] == pytest.approx(0.08 - 0.05 + 0.005, abs=2e-3)
+    assert s["amp1"] == pytest.approx(0.05, rel=1e-6)
