@@ -19,9 +19,11 @@ and D_ev is evaluated at the gauge distance, D_ev(x_g) = sum_n c_n exp(-k_n x_g)
 absorbing laws also creep with the Stokes-drift flux and any gauge bias; a slow restoring
 term -Xbar/tau_d (Xbar: X_w low-passed over tau_d = ``drift_periods`` T) and a hard stroke
 limit bound X_w. The mean paddle position is written to probes.nc (``paddle_x_mean``).
-The gauge's own slow mean (low-passed over tau_d) is taken out of eta_w: the tank's still
-water level creeps by a few mm over tens of seconds (measured, README), and a bias b read as a
-wave drives the paddle at -gain b, which pinned it to its stroke limit at dp = 0.02 m.
+The gauge's own slow mean (low-passed over ``gauge_mean_periods`` T) is taken out of eta_w:
+the tank's still water level creeps up by about 0.2 mm/s (measured, README), and a bias b read
+as a wave drives the paddle at -gain b: with tau_d = 15 T and the stroke limit at 4 stroke
+amplitudes the paddle was pinned to the limit by t = 7 s at dp = 0.01 m. Defaults now:
+tau_d = 5 T, gauge mean over 5 T, stroke limit d/2.
 """
 from __future__ import annotations
 
@@ -46,9 +48,11 @@ SCHEMA = Dict({
     "evanescent_terms": Num(20, 1, 200, integer=True, doc="terms of the evanescent sum"),
     "highpass_periods": Num(2.5, 0.5, 20.0, doc="high-pass time constant of X_w in the "
                                                   "D_ev term, in periods"),
-    "drift_periods": Num(15.0, 2.0, 200.0, doc="drift restoring time constant, in periods"),
+    "drift_periods": Num(5.0, 2.0, 200.0, doc="drift restoring time constant, in periods"),
+    "gauge_mean_periods": Num(5.0, 1.0, 200.0,
+                              doc="time constant of the paddle gauge's slow mean, in periods"),
     "stroke_limit": Num(None, 0.0, 5.0, lo_open=True, nullable=True,
-                        doc="largest |X_w| [m]; null: 4 x the linear stroke amplitude"),
+                        doc="largest |X_w| [m]; null: half the water depth"),
     "at_rest": Bool(False, doc="keep the paddle still (current-alone scenes)"),
 }, optional=True, doc="piston wavemaker at x = 0")
 
@@ -77,13 +81,15 @@ class Piston(Part):
         self.kw = theory.check_wave(c["H"], c["T"], d, 0.0, k.g)
         self.Q = theory.piston_transfer(self.kw, d)
         stroke_amp = 0.5 * c["H"] / self.Q
-        self.stroke_limit = c["stroke_limit"] or 4.0 * stroke_amp
+        self.stroke_amp = stroke_amp
+        self.stroke_limit = c["stroke_limit"] or 0.5 * d
         self.x_gauge = c["gauge_offset_dp"] * k.dp
         self.D_ev = theory.evanescent_sum(self.omega, d, c["evanescent_terms"], self.x_gauge,
                                           k.g)
         self.gain = math.sqrt(k.g / d) if c["absorption"] == "shallow_water" else self.omega / self.Q
         self.tau_hp = c["highpass_periods"] * c["T"]
         self.tau_d = c["drift_periods"] * c["T"]
+        self.tau_m = c["gauge_mean_periods"] * c["T"]
         nl = k.wall_layers
         # the bed must reach under the paddle's travel
         self.bed_x0 = -nl * k.dp - math.ceil((self.stroke_limit + 2 * k.h) / k.dp) * k.dp
@@ -146,7 +152,7 @@ class Piston(Part):
         self.X_lp_hp += dt / self.tau_hp * (self.X - self.X_lp_hp)
         self.X_mean += dt / self.tau_d * (self.X - self.X_mean)
         if self.c["absorption"] != "off":
-            self.eta_w_mean += dt / self.tau_d * (self.eta_w - self.eta_w_mean)
+            self.eta_w_mean += dt / self.tau_m * (self.eta_w - self.eta_w_mean)
 
     def sample(self, sim):
         return {"paddle_x": self.X, "paddle_x_mean": self.X_mean, "paddle_u": self.V,
