@@ -1,13 +1,18 @@
 # SPH numerical wave-current tank: validation workflow (thin top level).
-#   snakemake --cores 2                               full reproduction (config/config.yaml)
+#   snakemake --cores 2                                  full reproduction (config/config.yaml)
 #   snakemake --cores 2 --configfile config/smoke.yaml   coarse smoke run (CI)
 from snakemake.utils import validate
 
-configfile: "config/config.yaml"
+# the full config unless one is named on the command line (Snakemake would merge the two)
+if not config:
+
+    configfile: "config/config.yaml"
+
 validate(config, "workflow/schemas/config.schema.json")
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
+include: "workflow/rules/analyse.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/tables.smk"
 
@@ -15,6 +20,4 @@ include: "workflow/rules/tables.smk"
 rule all:
     input:
         expand("{res}/runs/{scene}/summary.json", res=RESULTS, scene=list(config["scenes"])),
-        f"{RESULTS}/figures/dam_break_front.png",
-        f"{RESULTS}/tables/still_water.csv",
-        f"{RESULTS}/tables/runs.csv",
+        all_targets(),

@@ -1,13 +1,32 @@
-# Coarse, short: every rule of the DAG in a minute or two (CI).
+# Coarse, short: every rule of the DAG in a few minutes (CI).
 results: results/smoke
 threads: 2
 scenes:
   still_water:
     scene: config/scenes/still_water.yaml
+    analysis: still_water
     dp: 0.02
     t_end: 3.0
   dam_break:
     scene: config/scenes/dam_break.yaml
+    analysis: dam_break
     dp: 0.0073
     t_end: 0.3
     snapshot_every: 0.1
+  wave_alone:
+    scene: config/scenes/wave_alone.yaml
+    analysis: wave
+    dp: 0.02
+    t_end: 12.0          # the window at 3L needs 11.4 s
+  absorb_seed:
+    scene: config/scenes/absorbing_paddle.yaml
+    analysis: absorption
+    dp: 0.02
+    t_end: 8.0
+    set: [parts.piston.absorption=seed]
+  absorb_off:
+    scene: config/scenes/absorbing_paddle.yaml
+    analysis: absorption
+    dp: 0.02
+    t_end: 8.0
+    set: [parts.piston.absorption=off]

@@ -77,6 +77,8 @@ class Str:
         return "one of " + ", ".join(map(repr, self.choices)) if self.choices else "a string"
 
     def check(self, key, v):
+        if isinstance(v, bool) and self.choices and ("off" if not v else "on") in self.choices:
+            v = "off" if not v else "on"  # YAML 1.1 reads a bare off / on as a boolean
         if not isinstance(v, str):
             raise ConfigError(f"{key} = {v!r} is not {self.range_text()}")
         if self.choices and v not in self.choices:

@@ -50,3 +50,17 @@ def test_cli_refuses_unknown_key_before_running(tmp_path, capsys):
     assert rc == 2
     assert "physics.nope" in capsys.readouterr().err
     assert not (tmp_path / "o").exists()
+
+
+def test_yaml_off_is_the_string_off_for_a_choice():
+    cfg = validate({"parts": {"piston": {"absorption": False}}})
+    assert cfg["parts"]["piston"]["absorption"] == "off"
+    with pytest.raises(ConfigError, match="parts.piston.absorption"):
+        validate({"parts": {"piston": {"absorption": "sponge"}}})
+
+
+def test_parts_are_optional_sections():
+    cfg = validate({})
+    assert cfg["parts"]["piston"] is None and cfg["parts"]["sponge"] is None
+    with pytest.raises(ConfigError, match="parts.piston.Hs"):
+        validate({"parts": {"piston": {"Hs": 0.02}}})

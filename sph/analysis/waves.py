@@ -97,23 +97,101 @@ def reflection(x, B, omega, d, U=0.0, g=9.81):
             "k_incident": kI, "k_reflected": kR}
 
 
+def phase_profile(t, y, eta_ref, omega, t0, t1, n_bins=40):
+    """Phase average of y over [t0, t1] against the phase of ``eta_ref``'s first harmonic:
+    returns bin centres (0 = crest of eta_ref, pi = trough) and the mean of y in each bin."""
+    t = np.asarray(t, float)
+    m = (t >= t0) & (t <= t1)
+    tm, ym = t[m], np.asarray(y, float)[m]
+    _, Be = harmonic_fit(tm, np.asarray(eta_ref, float)[m], omega)
+    # eta_1 = |Be| cos(omega t + angle(Be)): the crest is where omega t + angle(Be) = 0
+    ph = np.mod(omega * tm + np.angle(Be[0]), 2 * math.pi)
+    bins = np.linspace(0, 2 * math.pi, n_bins + 1)
+    idx = np.clip(np.digitize(ph, bins) - 1, 0, n_bins - 1)
+    prof = np.array([np.nanmean(ym[idx == b]) if np.any(idx == b) else np.nan
+                     for b in range(n_bins)])
+    return 0.5 * (bins[1:] + bins[:-1]), prof
+
+
 def velocity_stats(t, u, eta_ref, omega, t0, t1, n_bins=40):
     """Time mean, crest and trough values (phase-averaged at the crest and trough phases of
     ``eta_ref``, the gauge above the probe) and harmonic amplitudes of u over [t0, t1]."""
     t = np.asarray(t, float)
     m = (t >= t0) & (t <= t1)
-    tm, um = t[m], np.asarray(u, float)[m]
-    a0, B = harmonic_fit(tm, um, omega)
-    _, Be = harmonic_fit(tm, np.asarray(eta_ref, float)[m], omega)
-    crest_phase = np.angle(Be[0])  # eta_1 = |Be| cos(omega t + angle(Be)): crest at omega t = -angle
-    ph = np.mod(omega * tm + crest_phase, 2 * math.pi)  # 0 at the crest, pi at the trough
-    bins = np.linspace(0, 2 * math.pi, n_bins + 1)
-    idx = np.clip(np.digitize(ph, bins) - 1, 0, n_bins - 1)
-    prof = np.array([np.nanmean(um[idx == b]) if np.any(idx == b) else np.nan
-                     for b in range(n_bins)])
-    centres = 0.5 * (bins[1:] + bins[:-1])
+    a0, B = harmonic_fit(t[m], np.asarray(u, float)[m], omega)
+    centres, prof = phase_profile(t, u, eta_ref, omega, t0, t1, n_bins)
     crest = np.interp(0.0, np.r_[centres - 2 * math.pi, centres],
                       np.r_[prof, prof]) if np.all(np.isfinite(prof)) else np.nan
     trough = np.interp(math.pi, centres, prof) if np.all(np.isfinite(prof)) else np.nan
     return {"mean": a0, "crest": crest, "trough": trough, "amp1": abs(B[0]),
             "amp2": abs(B[1])}
+
+
+def fit_window(ds, gauge_ids, omega, t0, t1):
+    """First-harmonic complex amplitudes of the named gauges over [t0, t1]."""
+    ids = list(map(str, ds["gauge"].values))
+    t = ds["time"].values
+    m = (t >= t0) & (t <= t1)
+    xs, Bs = [], []
+    for gid in gauge_ids:
+        i = ids.index(gid)
+        xs.append(float(ds["gauge_x"].values[i]))
+        Bs.append(harmonic_fit(t[m], ds["eta"].values[m, i], omega)[1][0])
+    return np.array(xs), np.array(Bs)
+
+
+def wave_metrics(ds, H, T, d, U=0.0, gauge="g_3L",
+                 array=("g_3L", "g_3L+L/10", "g_3L+L/4"), x_range=(0.9, 4.5)):
+    """The error metrics of a wave run (DESIGN 5) against Fenton theory at (H, T, d, U)."""
+    omega = 2 * math.pi / T
+    fen = theory.FentonCurrent(H, T, d, U)
+    rows = [r for r in gauge_harmonics(ds, T, d, U) if np.isfinite(r["H1"])]
+    by_id = {r["gauge"]: r for r in rows}
+    g = by_id[gauge]
+    along = [r for r in rows if x_range[0] <= r["x"] <= x_range[1]]
+    L = wavelength_from_phases([r["x"] for r in along], [r["B1"] for r in along])
+    xs = np.array([r["x"] for r in along])
+    Hs = np.array([r["H1"] for r in along])
+    decay_per_L = 1.0 - math.exp(np.polyfit(xs, np.log(Hs), 1)[0] * fen.L)
+    x_a, B_a = fit_window(ds, array, omega, g["t0"], g["t1"])
+    refl = reflection(x_a, B_a, omega, d, U)
+    gi = list(map(str, ds["gauge"].values)).index(gauge)
+    z = ds["probe_z"].values
+    st = [velocity_stats(ds["time"].values, ds["u"].values[:, i], ds["eta"].values[:, gi],
+                         omega, g["t0"], g["t1"]) for i in range(len(z))]
+    uc, ut = fen.crest_trough_u(z)
+    scale = np.ptp(np.r_[uc, ut])
+    crest = np.array([s["crest"] for s in st])
+    trough = np.array([s["trough"] for s in st])
+    mean = np.array([s["mean"] for s in st])
+    nrmse = lambda a, b: float(np.sqrt(np.nanmean((a - b) ** 2)) / scale)  # noqa: E731
+    return {
+        "H_gauge_m": g["H1"], "H_rel_error": g["H1"] / H - 1.0,
+        "L_phases_m": L, "L_fenton_m": fen.L, "L_rel_error": L / fen.L - 1.0,
+        "Kr": refl["Kr"], "H_incident_m": refl["H_incident"],
+        "decay_per_wavelength": decay_per_L,
+        "u_crest_nrmse": nrmse(crest, uc), "u_trough_nrmse": nrmse(trough, ut),
+        "u_mean_nrmse": nrmse(mean, np.full_like(mean, U)),
+        "u_crest_max_abs_error": float(np.nanmax(np.abs(crest - uc))),
+        "u_trough_max_abs_error": float(np.nanmax(np.abs(trough - ut))),
+        "window_s": f"{g['t0']:.2f}-{g['t1']:.2f}", "mean_level_m": g["mean"],
+    }
+
+
+def incident_envelope(ds, H, T, d, U=0.0, array=("g_3L", "g_3L+L/10", "g_3L+L/4"),
+                      periods=4, step_periods=2, t_from=None):
+    """Incident and reflected heights from the three-gauge split in sliding windows."""
+    omega = 2 * math.pi / T
+    t = ds["time"].values
+    ids = list(map(str, ds["gauge"].values))
+    x0 = float(ds["gauge_x"].values[ids.index(array[0])])
+    t_start = t_from if t_from is not None else window(T, x0, d, U, float(t[-1]))[0]
+    out = []
+    ts = t_start
+    while ts + periods * T <= t[-1] + 1e-9:
+        x_a, B_a = fit_window(ds, array, omega, ts, ts + periods * T)
+        r = reflection(x_a, B_a, omega, d, U)
+        out.append({"t_mid": ts + 0.5 * periods * T, "H_incident": r["H_incident"],
+                    "H_reflected": r["H_reflected"], "Kr": r["Kr"]})
+        ts += step_periods * T
+    return out

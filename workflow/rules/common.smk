@@ -23,3 +23,21 @@ def run_args(wc):
 
 wildcard_constraints:
     scene="[A-Za-z0-9_]+",
+
+
+def runs_of(kind):
+    return [k for k, v in config["scenes"].items() if v["analysis"] == kind]
+
+
+def all_targets():
+    out = [f"{RESULTS}/tables/runs.csv"]
+    if runs_of("still_water"):
+        out.append(f"{RESULTS}/tables/still_water.csv")
+    if "dam_break" in runs_of("dam_break"):
+        out.append(f"{RESULTS}/figures/dam_break_front.png")
+    if runs_of("wave"):
+        out.append(f"{RESULTS}/tables/waves.csv")
+        out += expand("{res}/figures/wave_profiles_{run}.png", res=RESULTS, run=runs_of("wave"))
+    if runs_of("absorption"):
+        out += [f"{RESULTS}/tables/absorption.csv", f"{RESULTS}/figures/absorption.png"]
+    return out

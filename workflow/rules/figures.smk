@@ -9,3 +9,30 @@ rule figure_dam_break_front:
         f"{RESULTS}/logs/figure_dam_break_front.log",
     script:
         "../scripts/figure_dam_break_front.py"
+
+
+rule figure_wave_profiles:
+    input:
+        probes=f"{RESULTS}/runs/{{scene}}/probes.nc",
+    output:
+        png=f"{RESULTS}/figures/wave_profiles_{{scene}}.png",
+    log:
+        f"{RESULTS}/logs/figure_wave_profiles_{{scene}}.log",
+    params:
+        U=lambda wc: config["scenes"][wc.scene].get("U", 0.0),
+    script:
+        "../scripts/figure_wave_profiles.py"
+
+
+rule absorption:
+    """Incident height at 3L from the three-gauge split, per absorption mode: table + figure."""
+    input:
+        expand("{res}/runs/{scene}/probes.nc", res=RESULTS, scene=runs_of("absorption")),
+    output:
+        csv=f"{RESULTS}/tables/absorption.csv",
+        md=f"{RESULTS}/tables/absorption.md",
+        png=f"{RESULTS}/figures/absorption.png",
+    log:
+        f"{RESULTS}/logs/absorption.log",
+    script:
+        "../scripts/absorption.py"

@@ -19,3 +19,15 @@ rule table_runs:
         f"{RESULTS}/logs/table_runs.log",
     script:
         "../scripts/table_runs.py"
+
+
+rule table_waves:
+    input:
+        expand("{res}/metrics/wave_{scene}.json", res=RESULTS, scene=runs_of("wave")),
+    output:
+        csv=f"{RESULTS}/tables/waves.csv",
+        md=f"{RESULTS}/tables/waves.md",
+    log:
+        f"{RESULTS}/logs/table_waves.log",
+    script:
+        "../scripts/table_waves.py"

@@ -1,0 +1,19 @@
+import json
+import sys
+
+import xarray as xr
+
+sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
+from sph.analysis.waves import wave_metrics  # noqa: E402
+
+ds = xr.open_dataset(snakemake.input.probes)  # noqa: F821
+cfg = json.loads(ds.attrs["scene_config_json"])
+pc = cfg["parts"]["piston"]
+m = wave_metrics(ds, pc["H"], pc["T"], cfg["fluid"]["depth"], snakemake.params.U)  # noqa: F821
+s = json.loads(open(snakemake.input.summary).read())  # noqa: F821
+m.update({"run": snakemake.wildcards.scene, "dp_m": s["dp_m"],  # noqa: F821
+          "H_over_dp": pc["H"] / s["dp_m"], "particles": s["particles"],
+          "wall_s": s["wall_seconds"], "particle_steps_per_s": s["particle_steps_per_s"],
+          "wall_s_per_simulated_s": s["wall_seconds"] / s["simulated_time_s"]})
+with open(snakemake.output.json, "w") as fh:  # noqa: F821
+    json.dump({k: float(v) if hasattr(v, "dtype") else v for k, v in m.items()}, fh, indent=1)
