@@ -176,8 +176,9 @@ SCHEMA = Dict({
         "delta": Num(0.1, 0.0, 0.5,
                      doc="density diffusion coefficient (0: off, the slides' scheme; 0.1: "
                          "default, measured in still water; Molteni-Colagrossi with Fourtakas' hydrostatic correction)"),
-        "shepard_every": Num(30, 0, 10000, integer=True,
-                             doc="Shepard density filter interval in steps (0: off)"),
+        "shepard_every": Num(0, 0, 10000, integer=True,
+                             doc="Shepard density filter interval in steps (0: off, the "
+                                 "default: density diffusion replaces it; the slides: 30)"),
         "integrator": Str("kdk", choices=("kdk", "verlet"),
                           doc="kdk: kick-drift-kick leapfrog; verlet: Verlet with an Euler "
                               "step every sync_every steps (DualSPHysics)"),

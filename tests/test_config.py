@@ -10,7 +10,7 @@ SCENES = "config/scenes"
 def test_defaults_fill_a_minimal_scene():
     cfg = validate({"tank": {"length": 1.0}, "fluid": {"depth": 0.2}})
     assert cfg["physics"]["h_over_dp"] == 2.0
-    assert cfg["physics"]["shepard_every"] == 30
+    assert cfg["physics"]["shepard_every"] == 0 and cfg["physics"]["delta"] == 0.1
     assert cfg["fluid"]["x1"] is None
 
 

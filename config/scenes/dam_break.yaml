@@ -15,7 +15,7 @@ physics:
   alpha: 0.01
   eps: 0.5
   cfl: 0.2
-  shepard_every: 30
+  shepard_every: 0     # density diffusion replaces the slides' Shepard filter (README)
 
 tank:
   length: 0.584        # 4a
