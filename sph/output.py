@@ -67,7 +67,7 @@ def provenance(sim, threads) -> dict:
         "particles": int(sim.n),
         "particle_steps_per_s": float(sim.n * sim.step / max(sim.wall_seconds, 1e-12)),
         "force_evaluations_per_step": 1,
-        "integrator": "Verlet with an Euler step every shepard_every steps",
+        "integrator": sim.integrator,
     }
 
 

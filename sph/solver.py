@@ -2,12 +2,13 @@
 
 Each step, in this fixed order:
   1. sort particles by cell (all per-particle arrays permuted, cell list rebuilt);
-  2. every ``shepard_every`` steps: Shepard density filter, and the step is an Euler step;
+  2. every ``shepard_every`` steps (if on): Shepard density filter (and, with the Verlet
+     integrator, an Euler step);
   3. equation of state;
   4. probes, when a sample is due (the state at time t);
   5. parts' ``before_forces`` (impose paddle / buffer kinematics);
   6. the fused rate pass; parts' ``add_forces`` (sponge);
-  7. variable time step; Verlet (or Euler) update; parts' ``after_step``.
+  7. variable time step; kick-drift-kick (or Verlet) update; parts' ``after_step``.
 
 The state is one float64 array ``S`` of rows (structure of arrays) plus ``kind`` and ``pid``
 (the particle's id at the start, kept through every sort).
@@ -149,7 +150,8 @@ class Simulation:
         return k.cfl * min(dt_f, dt_cv)
 
     def advance(self):
-        """One time step; returns dt."""
+        """Stages 2-3 of a step: density filter when due, then the EOS. Returns whether the
+        Verlet integrator must take an Euler step."""
         S = self.S
         euler = False
         if self.shepard_every and self.step > 0 and self.step % self.shepard_every == 0:
@@ -166,6 +168,7 @@ class Simulation:
         return euler
 
     def integrate(self, euler):
+        """Stages 5-7: parts' hooks, rates, time step, update. Returns dt."""
         S, k = self.S, self.k
         for p in self.parts:
             p.before_forces(self, self.t)

@@ -1,5 +1,6 @@
-"""Time integration: Verlet with a periodic Euler step (Monaghan 1989; Crespo et al. 2015,
-DualSPHysics), one force evaluation per step.
+"""Time integration, one force evaluation per step: ``kdk_step`` (the default, kick-drift-kick
+leapfrog) and ``verlet_step`` (Verlet with a periodic Euler step; Monaghan 1989; Crespo et al.
+2015, DualSPHysics).
 
 Verlet step n -> n+1 (fluid):
     r^{n+1}   = r^n + dt (u^n + xsph^n) + dt^2/2 a^n
