@@ -92,9 +92,6 @@ class Simulation:
             p.attach(self)
 
     # ------------------------------------------------------------------ views
-    def row(self, name):
-        return self.S[ROWS.index(name)]
-
     @property
     def x(self):
         return self.S[0]

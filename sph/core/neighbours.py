@@ -113,28 +113,6 @@ def gather_int(src, perm, dst):
         dst[k] = src[perm[k]]
 
 
-@njit
-def neighbour_count(x, z, cell, cell_start, nx, nz, radius):
-    """Number of neighbours within ``radius`` of each particle (self excluded), via cells."""
-    n = x.shape[0]
-    out = np.zeros(n, dtype=np.int64)
-    r2max = radius * radius
-    for i in range(n):
-        c = cell[i]
-        cx = c % nx
-        cz = c // nx
-        xa = max(cx - 1, 0)
-        xb = min(cx + 1, nx - 1)
-        for rz in range(max(cz - 1, 0), min(cz + 2, nz)):
-            for j in range(cell_start[rz * nx + xa], cell_start[rz * nx + xb + 1]):
-                if j != i:
-                    dx = x[i] - x[j]
-                    dz = z[i] - z[j]
-                    if dx * dx + dz * dz < r2max:
-                        out[i] += 1
-    return out
-
-
 def neighbour_lists(x, z, grid: Grid, radius):
     """Python-level neighbour sets (for tests): sorts a copy and maps back to input order."""
     n = x.shape[0]

@@ -11,7 +11,6 @@ Hooks (all optional; the base class does nothing):
   ``add_forces(sim, t)``       add to the accelerations after the rate pass
   ``after_step(sim, t, dt)``   move or recycle particles after the update
   ``sample(sim)``              a dict of scalar series for probes.nc
-  ``state()/load_state(d)``    what a checkpoint needs to restart the part
 Attributes: ``replaces_left_wall`` (bool), ``bed_x0`` (float or None).
 """
 from __future__ import annotations

@@ -32,7 +32,7 @@ import math
 import numpy as np
 
 from .. import theory
-from ..config import Bool, ConfigError, Dict, Num, Str  # noqa: F401
+from ..config import Bool, Dict, Num, Str
 from ..core import kinds
 from ..probes import sample_gauges
 from ..scene import hydrostatic_density, lattice, make
@@ -80,8 +80,6 @@ class Piston(Part):
         self.omega = 2 * math.pi / c["T"]
         self.kw = theory.check_wave(c["H"], c["T"], d, 0.0, k.g)
         self.Q = theory.piston_transfer(self.kw, d)
-        stroke_amp = 0.5 * c["H"] / self.Q
-        self.stroke_amp = stroke_amp
         self.stroke_limit = c["stroke_limit"] or 0.5 * d
         self.x_gauge = c["gauge_offset_dp"] * k.dp
         self.D_ev = theory.evanescent_sum(self.omega, d, c["evanescent_terms"], self.x_gauge,
@@ -158,6 +156,3 @@ class Piston(Part):
         return {"paddle_x": self.X, "paddle_x_mean": self.X_mean, "paddle_u": self.V,
                 "paddle_eta": self.eta_w, "paddle_eta_mean": self.eta_w_mean,
                 "paddle_eta_target": self.eta_t}
-
-    def state(self):
-        return {k: getattr(self, k) for k in ("X", "X_lp_hp", "X_mean", "V", "eta_w_mean")}
