@@ -16,19 +16,84 @@ def _cmd_run(a) -> int:
     cfg = load_scene(a.scene, a.set, **{"resolution.dp": a.dp, "run.t_end": a.t_end,
                                         "run.snapshot_every": a.snapshot_every})
     from .output import write_all
-    from .solver import Recorder, Simulation, run
-    sim = Simulation(cfg)
+    from .solver import CHECKPOINT, Recorder, Simulation, load_checkpoint, run
+    out = Path(a.out)
+    ck = out / CHECKPOINT
     r = cfg["run"]
+    if a.resume and ck.is_file():
+        sim, rec = load_checkpoint(ck)
+        if _resumable(sim.cfg) != _resumable(cfg):
+            diff = sorted(k for k in set(_flat(sim.cfg)) | set(_flat(cfg))
+                          if _flat(sim.cfg).get(k) != _flat(cfg).get(k) and k != "run.t_end")
+            raise ConfigError(f"--resume: {ck} was written with another scene config "
+                              f"(keys that differ: {', '.join(diff)}); remove it or run "
+                              f"without --resume")
+        sim.cfg["run"]["t_end"] = r["t_end"]
+        print(f"[sph] resuming {cfg['name']} from t = {sim.t:.6g} s (step {sim.step}) "
+              f"in {ck}", file=sys.stderr, flush=True)
+    else:
+        if a.resume:
+            print(f"[sph] --resume: no checkpoint in {out}, starting at t = 0",
+                  file=sys.stderr, flush=True)
+        sim = Simulation(cfg)
+        rec = Recorder(sim, r["t_end"], r["probe_every"], r["snapshot_every"])
     print(f"[sph] scene {cfg['name']}: {sim.n} particles {sim.n_start}, dp = {sim.k.dp:g} m, "
           f"h = {sim.k.h:.4g} m, c0 = {sim.k.c0:.4g} m/s, t_end = {r['t_end']:g} s, "
           f"{threads} thread(s)", file=sys.stderr, flush=True)
-    rec = Recorder(sim, r["t_end"], r["probe_every"], r["snapshot_every"])
-    run(sim, r["t_end"], rec, progress_every=r["progress_every"])
-    write_all(Path(a.out), rec, sim, threads)
+    every = r["checkpoint_every"] if a.checkpoint_every is None else a.checkpoint_every
+    if every > 0:
+        out.mkdir(parents=True, exist_ok=True)
+    run(sim, r["t_end"], rec, progress_every=r["progress_every"],
+        checkpoint=ck if every > 0 else None, checkpoint_every=every)
+    import time as _t
+    c = _t.perf_counter()
+    sim.timing["output"] = 0.0
+    write_all(out, rec, sim, threads)
+    sim.timing["output"] = _t.perf_counter() - c
+    if a.profile:
+        print(profile_table(sim), file=sys.stderr, flush=True)
+        from .output import atomic_json, summary
+        atomic_json(summary(sim, threads), out / "summary.json")
+    if ck.is_file():
+        ck.unlink()
     print(f"[sph] done: {sim.step} steps, {sim.wall_seconds:.1f} s wall, "
           f"{sim.n * sim.step / sim.wall_seconds / 1e6:.2f} M particle-steps/s -> {a.out}",
           file=sys.stderr, flush=True)
     return 0
+
+
+def profile_table(sim) -> str:
+    """Where the wall time went, by stage (the sum differs from the total by Python glue)."""
+    tm = sim.timing
+    total = sim.wall_seconds + tm.get("output", 0.0)
+    lines = [f"[sph] cost by stage over {sim.step} steps, {sim.n} particles "
+             f"({total:.2f} s wall in all):",
+             f"  {'stage':<24} {'seconds':>9} {'share':>7} {'us/step':>9}"]
+    for k, v in tm.items():
+        lines.append(f"  {k:<24} {v:9.3f} {100 * v / max(total, 1e-12):6.1f}% "
+                     f"{1e6 * v / max(sim.step, 1):9.1f}")
+    rest = total - sum(tm.values())
+    lines.append(f"  {'other (Python glue)':<24} {rest:9.3f} {100 * rest / max(total, 1e-12):6.1f}%")
+    return "\n".join(lines)
+
+
+def _flat(d, prefix=""):
+    out = {}
+    for k, v in d.items():
+        if isinstance(v, dict):
+            out.update(_flat(v, f"{prefix}{k}."))
+        else:
+            out[f"{prefix}{k}"] = json.dumps(v, sort_keys=True)
+    return out
+
+
+def _resumable(cfg):
+    """What must match between a checkpoint and the run that resumes it (t_end may grow)."""
+    f = _flat(cfg)
+    f.pop("run.t_end", None)
+    f.pop("run.checkpoint_every", None)
+    f.pop("run.progress_every", None)
+    return f
 
 
 def _cmd_bench(a) -> int:
@@ -55,6 +120,14 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--threads", type=int, help="Numba threads")
     r.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scene key, e.g. --set physics.alpha=0.02")
+    r.add_argument("--profile", action="store_true",
+                   help="print the wall time by stage (neighbour search, forces, "
+                        "integration, probes, parts, output) at the end")
+    r.add_argument("--resume", action="store_true",
+                   help="continue from OUT/checkpoint.pkl if there is one (same scene config; "
+                        "t_end may be larger)")
+    r.add_argument("--checkpoint-every", type=float, default=None, metavar="SECONDS",
+                   help="checkpoint interval in wall seconds (run.checkpoint_every; 0: none)")
     r.set_defaults(func=_cmd_run)
     b = sub.add_parser("bench", help="throughput of whole steps on a still-water tank")
     b.add_argument("--particles", default="20000,100000",

@@ -167,6 +167,9 @@ SCHEMA = Dict({
         "depth_ref": Num(None, 0.0, 100.0, lo_open=True, nullable=True,
                          doc="depth for c0 [m]; null: the fluid block's depth"),
         "alpha": Num(0.01, 0.0, 1.0, doc="Monaghan artificial viscosity"),
+        "wall_viscosity": Num(1.0, 0.0, 1.0,
+                              doc="factor on alpha between fluid and walls/paddle (1: DBC "
+                                  "default, near no-slip; 0: free-slip walls)"),
         "eps": Num(0.5, 0.0, 1.0, doc="XSPH coefficient"),
         "rho0": Num(1000.0, 500.0, 2000.0, doc="reference density [kg/m^3]"),
         "g": Num(9.81, 0.0, 50.0, doc="gravity [m/s^2]"),
@@ -203,6 +206,9 @@ SCHEMA = Dict({
         "snapshot_every": Num(None, 0.0, 1.0e5, lo_open=True, nullable=True,
                               doc="particle snapshot interval [s]; null: none"),
         "progress_every": Num(10.0, 0.0, 1.0e5, doc="progress line interval, wall seconds"),
+        "checkpoint_every": Num(300.0, 0.0, 1.0e5,
+                                doc="checkpoint interval, wall seconds (0: none); "
+                                    "'run --resume' continues from the last one"),
     }),
     "probes": Dict({
         "gauges": ListOf(Dict({"id": Str("g"), "x": Num(0.0, 0.0, 200.0)}),
@@ -240,7 +246,7 @@ def parse_override(text: str):
 
 def _with_parts():
     """The schema with every registered part's section under ``parts``."""
-    from .parts import REGISTRY, piston, sponge  # noqa: F401  (registers the parts)
+    from .parts import REGISTRY, current, piston, sponge  # noqa: F401  (registers the parts)
     SCHEMA.fields["parts"] = Dict({name: cls.schema for name, cls in REGISTRY.items()})
     return SCHEMA
 

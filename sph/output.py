@@ -9,7 +9,9 @@
                   particle-steps per second, force evaluations per step, threads.
 
 A file appears under its final name only once it is complete; a run that dies leaves at
-most ``*.tmp`` files, and the outputs of an earlier run stay until the new ones replace them.
+most ``*.tmp`` files (and ``checkpoint.pkl``), and the outputs of an earlier run stay until
+the new ones replace them. ``summary.json`` is written last: a run is complete when it exists
+and its ``run_id`` equals the ``run_id`` attribute of the netCDF files beside it.
 """
 from __future__ import annotations
 
@@ -57,6 +59,7 @@ def provenance(sim, threads) -> dict:
     return {
         "scene": sim.cfg["name"],
         "scene_config_json": json.dumps(sim.cfg, sort_keys=True),
+        "run_id": sim.run_id,
         "sph_version": __version__,
         "sph_source_hash": source_hash(),
         "numba_version": numba.__version__,
@@ -108,6 +111,7 @@ def probes_dataset(rec, sim, threads) -> xr.Dataset:
         "still_water_depth_m": k.depth,
         "dp_m": k.dp, "h_m": k.h, "c0_m_s": k.c0,
         "probe_every_s": rec.every,
+        **{key: v for p in sim.parts for key, v in p.attrs().items()},
         **provenance(sim, threads),
     })
     return ds
@@ -143,6 +147,7 @@ def particles_dataset(rec, sim, threads) -> xr.Dataset:
 def summary(sim, threads) -> dict:
     return {
         "scene": sim.cfg["name"],
+        "run_id": sim.run_id,
         "particles_start": sim.n_start,
         "particles_end": sim.count_kinds(),
         "particles": sim.n,
@@ -152,6 +157,7 @@ def summary(sim, threads) -> dict:
         "particle_steps_per_s": sim.n * sim.step / max(sim.wall_seconds, 1e-12),
         "force_evaluations_per_step": 1,
         "threads": int(threads),
+        "wall_seconds_by_stage": {k: round(v, 4) for k, v in sim.timing.items()},
         "dp_m": sim.k.dp,
         "h_m": sim.k.h,
         "c0_m_s": sim.k.c0,

@@ -16,8 +16,12 @@ The state is one float64 array ``S`` of rows (structure of arrays) plus ``kind``
 from __future__ import annotations
 
 import math
+import os
+import pickle
 import sys
 import time as _time
+import uuid
+from pathlib import Path
 
 import numpy as np
 
@@ -31,6 +35,8 @@ from .parts import build_parts
 from .scene import Particles, build_fluid, build_tank, constants, domain_box
 
 ROWS = ("x", "z", "u", "w", "rho", "up", "wp", "rhop")
+TIMED_STAGES = ("neighbour_search", "density_filter_and_eos", "probes", "snapshots", "parts",
+                "forces", "time_step_and_sponge", "integration", "checkpoints")
 
 
 class SimulationError(RuntimeError):
@@ -64,7 +70,9 @@ class Simulation:
         self._pid2 = np.empty_like(self.pid)
         x_left = min(float(P.x.min()), 0.0)
         box = domain_box(cfg, k, x_left=x_left)
-        self.grid = Grid(box[0], box[1], box[2], box[3], 2.0 * k.h)
+        # parts may place particles below the bed (current generator's channels)
+        z_low = min(box[1], float(P.z.min()) - 2.0 * k.h - 2.0 * k.dp)
+        self.grid = Grid(box[0], z_low, box[2], box[3], 2.0 * k.h)
         self.cell = np.empty(n, np.int64)
         self._cell2 = np.empty(n, np.int64)
         self.perm = np.empty(n, np.int64)
@@ -76,6 +84,7 @@ class Simulation:
         self.gx, self.gz = 0.0, -ph["g"]
         self.shepard_every = ph["shepard_every"]
         self.delta = ph["delta"]
+        self.alpha_wall = ph["alpha"] * ph["wall_viscosity"]
         self.integrator = ph["integrator"]
         self.sync_every = ph["shepard_every"] or ph["sync_every"]
         self.paddle_u = 0.0
@@ -85,6 +94,9 @@ class Simulation:
         self.dt = 0.0
         self.n_start = self.count_kinds()
         self.wall_seconds = 0.0
+        self.run_id = uuid.uuid4().hex  # shared by every output file of this run
+        # wall seconds by stage (run --profile prints them; summary.json keeps them)
+        self.timing = dict.fromkeys(TIMED_STAGES, 0.0)
         # fluid beyond the innermost wall layer's centre has gone through a wall
         self.tank_box = (-0.5 * k.dp if left_wall else x_left,
                          cfg["tank"]["length"] + 0.5 * k.dp, -0.5 * k.dp)
@@ -136,8 +148,9 @@ class Simulation:
     def rates(self):
         g, k, S = self.grid, self.k, self.S
         compute_rates(S[0], S[1], S[2], S[3], S[4], self.p, self.cs, self.kind, self.cell,
-                      g.cell_start, g.nx, g.nz, k.h, k.mass, k.alpha, k.eps, self.alpha_d,
-                      self.delta, k.c0, self.gz, self.ax, self.az, self.drho, self.xu, self.xw, self.mu)
+                      g.cell_start, g.nx, g.nz, k.h, k.mass, k.alpha, self.alpha_wall, k.eps,
+                      self.alpha_d, self.delta, k.c0, self.gz, self.ax, self.az, self.drho,
+                      self.xu, self.xw, self.mu)
 
     def time_step(self):
         k = self.k
@@ -166,13 +179,17 @@ class Simulation:
 
     def integrate(self, euler):
         """Stages 5-7: parts' hooks, rates, time step, update. Returns dt."""
-        S, k = self.S, self.k
+        S, k, tm = self.S, self.k, self.timing
+        c0 = _time.perf_counter()
         for p in self.parts:
             p.before_forces(self, self.t)
+        c1 = _time.perf_counter()
         self.rates()
+        c2 = _time.perf_counter()
         for p in self.parts:
             p.add_forces(self, self.t)
         dt = self.time_step()
+        c3 = _time.perf_counter()
         if self.integrator == "kdk":
             kdk_step(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], self.kind, self.ax,
                      self.az, self.drho, self.xu, self.xw, dt, self.dt, self.gx, self.gz,
@@ -181,8 +198,14 @@ class Simulation:
             verlet_step(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], self.kind, self.ax,
                         self.az, self.drho, self.xu, self.xw, dt, euler or self.step == 0,
                         self.gx, self.gz, k.rho0, self.paddle_u, self.paddle_w)
+        c4 = _time.perf_counter()
         for p in self.parts:
             p.after_step(self, self.t, dt)
+        c5 = _time.perf_counter()
+        tm["parts"] += (c1 - c0) + (c5 - c4)
+        tm["forces"] += c2 - c1
+        tm["time_step_and_sponge"] += c3 - c2
+        tm["integration"] += c4 - c3
         self.dt = dt
         self.t += dt
         self.step += 1
@@ -292,30 +315,77 @@ class Recorder:
         return out
 
 
+CHECKPOINT = "checkpoint.pkl"
+
+
+def save_checkpoint(path: Path, sim: Simulation, recorder: Recorder):
+    """The whole state (simulation, parts, probe series so far), written atomically at a step
+    boundary: a resumed run repeats the uninterrupted one to the last bit."""
+    path = Path(path)
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "wb") as fh:
+        pickle.dump({"format": 1, "sim": sim, "recorder": recorder}, fh,
+                    protocol=pickle.HIGHEST_PROTOCOL)
+        fh.flush()
+        os.fsync(fh.fileno())
+    os.replace(tmp, path)
+
+
+def load_checkpoint(path: Path):
+    with open(path, "rb") as fh:
+        d = pickle.load(fh)
+    if d.get("format") != 1:
+        raise SimulationError(f"{path}: not a checkpoint of this version")
+    return d["sim"], d["recorder"]
+
+
 def run(sim: Simulation, t_end: float, recorder: Recorder, progress_every=10.0,
-        log=sys.stderr):
-    """Advance ``sim`` to ``t_end``, sampling with ``recorder``; prints progress lines."""
+        log=sys.stderr, checkpoint=None, checkpoint_every=0.0):
+    """Advance ``sim`` to ``t_end``, sampling with ``recorder``; prints progress lines.
+
+    ``checkpoint``: a file to write the state to every ``checkpoint_every`` wall seconds
+    (0: never), at the end of a step.
+    """
     t0 = _time.perf_counter()
     last = t0
+    last_ck = t0
     steps0 = sim.step
+    t_start = sim.t
+    wall0 = sim.wall_seconds
+    tm = sim.timing
     while True:
+        c0 = _time.perf_counter()
         sim.sort()
+        c1 = _time.perf_counter()
         euler = sim.advance()
+        c2 = _time.perf_counter()
+        tm["neighbour_search"] += c1 - c0
+        tm["density_filter_and_eos"] += c2 - c1
         if recorder.due(sim.t):
             recorder.sample()
+            c3 = _time.perf_counter()
+            tm["probes"] += c3 - c2
+            c2 = c3
         if recorder.snapshot_due(sim.t):
             recorder.snapshot()
+            tm["snapshots"] += _time.perf_counter() - c2
         if sim.t >= t_end - 1e-12:
             break
         sim.integrate(euler)
         now = _time.perf_counter()
+        if checkpoint is not None and checkpoint_every > 0 and now - last_ck >= checkpoint_every:
+            sim.wall_seconds = wall0 + now - t0
+            save_checkpoint(checkpoint, sim, recorder)
+            last_ck = _time.perf_counter()
+            tm["checkpoints"] += last_ck - now
         if progress_every and now - last >= progress_every:
             last = now
             el = now - t0
             rate = sim.n * (sim.step - steps0) / el
-            eta = el * (t_end - sim.t) / max(sim.t, 1e-12) if sim.t > 0 else float("nan")
+            done = sim.t - t_start
+            eta = el * (t_end - sim.t) / done if done > 0 else float("nan")
             print(f"[sph] t = {sim.t:8.4f} / {t_end:g} s  step {sim.step:8d}  "
                   f"dt = {sim.dt:.3e} s  {rate / 1e6:6.2f} M particle-steps/s  "
                   f"elapsed {el:7.1f} s  remaining ~{eta:7.1f} s", file=log, flush=True)
-    sim.wall_seconds += _time.perf_counter() - t0
+    sim.wall_seconds = wall0 + _time.perf_counter() - t0
     return sim

@@ -195,3 +195,22 @@ def incident_envelope(ds, H, T, d, U=0.0, array=("g_3L", "g_3L+L/10", "g_3L+L/4"
                     "H_reflected": r["H_reflected"], "Kr": r["Kr"]})
         ts += step_periods * T
     return out
+
+
+def scene_current(cfg, U=None):
+    """The current U [m/s] a run's waves ride on: ``U`` if given, else the scene's
+    ``parts.current.U`` (0 without a current generator)."""
+    if U is not None:
+        return float(U)
+    cur = (cfg.get("parts") or {}).get("current")
+    return float(cur["U"]) if cur else 0.0
+
+
+def target_height(cfg, U=None):
+    """The wave height [m] a run should show on its current: ``parts.piston.H`` when
+    ``H_at`` is ``current`` or there is no current, else H times the wave-action ratio."""
+    pc = cfg["parts"]["piston"]
+    U = scene_current(cfg, U)
+    if pc.get("H_at", "paddle") == "current" or U == 0.0:
+        return pc["H"]
+    return pc["H"] * theory.wave_action_ratio(2 * math.pi / pc["T"], cfg["fluid"]["depth"], U)

@@ -45,7 +45,7 @@ def equation_of_state(rho, rho0, c0, p, cs):
 
 @njit_parallel
 def compute_rates(x, z, u, w, rho, p, cs, kind, cell, cell_start, nx, nz,
-                  h, mass, alpha, eps, alpha_d, delta, c0, gz,
+                  h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, gz,
                   ax, az, drho, xu, xw, mu_max):
     """One fused pair pass.
 
@@ -54,6 +54,10 @@ def compute_rates(x, z, u, w, rho, p, cs, kind, cell, cell_start, nx, nz,
     |h u_ij.r_ij/(r^2 + 0.01 h^2)| (mu_max) for the time-step bound.
     Wall/paddle i (DBC): continuity from fluid and buffer neighbours only.
     Other kinds: nothing (their state is imposed by their part).
+
+    ``alpha_wall`` is the viscosity coefficient between fluid and wall or paddle particles
+    (DualSPHysics' ViscoBoundFactor times alpha): alpha for the DBC default, 0 for a free-slip
+    wall. Buffer particles count as fluid.
 
     ``delta`` > 0 adds density diffusion between fluid particles (Molteni and Colagrossi
     2009) with the hydrostatic part removed (Fourtakas et al. 2019, Comput. Fluids 190):
@@ -103,16 +107,18 @@ def compute_rates(x, z, u, w, rho, p, cs, kind, cell, cell_start, nx, nz,
                     sdr += vr * f
                     mu = h * vr / (r2 + eta2)
                     pij = pri + p[j] / (rhoj * rhoj)
+                    kj = kind[j]
+                    moving = kj == _FLUID or kj == _BUFFER_IN or kj == _BUFFER_OUT
                     if vr < 0.0:
-                        pij -= alpha * (ci + cs[j]) * mu / (rhoi + rhoj)
+                        a_ij = alpha if moving else alpha_wall
+                        pij -= a_ij * (ci + cs[j]) * mu / (rhoi + rhoj)
                         if -mu > smu:
                             smu = -mu
                     elif mu > smu:
                         smu = mu
                     sax -= pij * f * dx
                     saz -= pij * f * dz
-                    kj = kind[j]
-                    if kj == _FLUID or kj == _BUFFER_IN or kj == _BUFFER_OUT:
+                    if moving:
                         wk = wendland_w(q, alpha_d) * 2.0 / (rhoi + rhoj)
                         sxu -= du * wk
                         sxw -= dw * wk

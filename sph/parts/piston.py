@@ -32,14 +32,17 @@ import math
 import numpy as np
 
 from .. import theory
-from ..config import Bool, Dict, Num, Str
+from ..config import Bool, ConfigError, Dict, Num, Str
 from ..core import kinds
 from ..probes import sample_gauges
 from ..scene import hydrostatic_density, lattice, make
 from . import Part, register
 
 SCHEMA = Dict({
-    "H": Num(0.0234, 0.0, 1.0, lo_open=True, doc="target wave height at the paddle [m]"),
+    "H": Num(0.0234, 0.0, 1.0, lo_open=True, doc="target wave height [m] (where: H_at)"),
+    "H_at": Str("paddle", choices=("paddle", "current"),
+                doc="where H is the target: at the paddle, or on the current of "
+                    "parts.current (the paddle then makes H / (wave-action ratio))"),
     "T": Num(1.0, 0.2, 20.0, doc="wave period [s]"),
     "ramp_periods": Num(2.0, 0.0, 20.0, doc="start-up ramp length in periods"),
     "absorption": Str("seed", choices=("seed", "no_evanescent", "shallow_water", "off"),
@@ -78,7 +81,22 @@ class Piston(Part):
         d = k.depth
         self.d = d
         self.omega = 2 * math.pi / c["T"]
-        self.kw = theory.check_wave(c["H"], c["T"], d, 0.0, k.g)
+        self.H = c["H"]
+        if c["H_at"] == "current":
+            cur = (cfg.get("parts") or {}).get("current")
+            if not cur:
+                raise ConfigError("parts.piston.H_at = 'current' needs parts.current")
+            self.H = c["H"] / theory.wave_action_ratio(self.omega, d, cur["U"], k.g)
+        try:
+            self.kw = theory.check_wave(self.H, c["T"], d, 0.0, k.g)
+        except theory.WaveError as e:
+            raise ConfigError(f"parts.piston.H = {c['H']:g} m, parts.piston.T = {c['T']:g} s: "
+                              f"{e}") from e
+        if not c["at_rest"] and self.H < k.dp:
+            raise ConfigError(
+                f"parts.piston.H = {self.H:g} m at the paddle is under one particle spacing "
+                f"(resolution.dp = {k.dp:g} m): too coarse to carry the wave; use "
+                f"resolution.dp <= {self.H:g} m (H/dp >= 5 for a 5 % height error)")
         self.Q = theory.piston_transfer(self.kw, d)
         self.stroke_limit = c["stroke_limit"] or 0.5 * d
         self.x_gauge = c["gauge_offset_dp"] * k.dp
@@ -111,7 +129,7 @@ class Piston(Part):
         c = self.c
         tr = c["ramp_periods"] * c["T"]
         r = 1.0 if t >= tr or tr == 0 else 0.5 * (1 - math.cos(math.pi * t / tr))
-        return 0.5 * c["H"] * math.cos(self.omega * t) * r
+        return 0.5 * self.H * math.cos(self.omega * t) * r
 
     def measure(self, sim):
         g, k = sim.grid, sim.k
@@ -156,3 +174,6 @@ class Piston(Part):
         return {"paddle_x": self.X, "paddle_x_mean": self.X_mean, "paddle_u": self.V,
                 "paddle_eta": self.eta_w, "paddle_eta_mean": self.eta_w_mean,
                 "paddle_eta_target": self.eta_t}
+
+    def attrs(self):
+        return {"paddle_H": self.H}

@@ -7,6 +7,8 @@ velocity where the sponge lies in a current.
 """
 from __future__ import annotations
 
+import math
+
 from .._numba import njit_parallel, prange
 from ..config import ConfigError, Dict, Num
 from . import Part, register
@@ -42,6 +44,15 @@ class Sponge(Part):
             raise ConfigError(
                 f"parts.sponge: x_start + length = {c['x_start'] + c['length']:g} m exceeds "
                 f"tank.length = {L:g} m")
+        pist = (cfg.get("parts") or {}).get("piston")
+        if pist and not pist["at_rest"]:
+            from .. import theory
+            wl = 2 * math.pi / theory.wavenumber(2 * math.pi / pist["T"], k.depth, 0.0, k.g)
+            if c["length"] < wl:
+                raise ConfigError(
+                    f"parts.sponge.length = {c['length']:g} m is shorter than the wavelength "
+                    f"L = {wl:.4g} m of parts.piston.T = {pist['T']:g} s; it must be >= L "
+                    f"(1.5 L = {1.5 * wl:.4g} m recommended)")
 
     def add_forces(self, sim, t):
         c = self.c

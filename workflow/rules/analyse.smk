@@ -8,6 +8,19 @@ rule analyse_wave:
     log:
         f"{RESULTS}/logs/analyse_wave_{{scene}}.log",
     params:
-        U=lambda wc: config["scenes"][wc.scene].get("U", 0.0),
+        U=lambda wc: config["scenes"][wc.scene].get("U"),
     script:
         "../scripts/analyse_wave.py"
+
+
+rule analyse_current:
+    """Metrics of one current run: profile at x = 3L against U, flux, count, surface."""
+    input:
+        probes=f"{RESULTS}/runs/{{scene}}/probes.nc",
+        summary=f"{RESULTS}/runs/{{scene}}/summary.json",
+    output:
+        json=f"{RESULTS}/metrics/current_{{scene}}.json",
+    log:
+        f"{RESULTS}/logs/analyse_current_{{scene}}.log",
+    script:
+        "../scripts/analyse_current.py"

@@ -38,6 +38,9 @@ def all_targets():
     if runs_of("wave"):
         out.append(f"{RESULTS}/tables/waves.csv")
         out += expand("{res}/figures/wave_profiles_{run}.png", res=RESULTS, run=runs_of("wave"))
+    if runs_of("current"):
+        out += [f"{RESULTS}/tables/currents.csv", f"{RESULTS}/figures/current_profiles.png",
+                f"{RESULTS}/figures/current_startup.png"]
     if runs_of("absorption"):
         out += [f"{RESULTS}/tables/absorption.csv", f"{RESULTS}/figures/absorption.png"]
     return out

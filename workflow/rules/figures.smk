@@ -19,7 +19,7 @@ rule figure_wave_profiles:
     log:
         f"{RESULTS}/logs/figure_wave_profiles_{{scene}}.log",
     params:
-        U=lambda wc: config["scenes"][wc.scene].get("U", 0.0),
+        U=lambda wc: config["scenes"][wc.scene].get("U"),
     script:
         "../scripts/figure_wave_profiles.py"
 
@@ -36,3 +36,18 @@ rule absorption:
         f"{RESULTS}/logs/absorption.log",
     script:
         "../scripts/absorption.py"
+
+
+rule figure_current:
+    """Mean velocity profile at 3L against U, and start-up with and without the rigid lid."""
+    input:
+        expand("{res}/runs/{scene}/probes.nc", res=RESULTS, scene=runs_of("current")),
+    output:
+        profile=f"{RESULTS}/figures/current_profiles.png",
+        startup=f"{RESULTS}/figures/current_startup.png",
+    log:
+        f"{RESULTS}/logs/figure_current.log",
+    params:
+        runs=runs_of("current"),
+    script:
+        "../scripts/figure_current.py"

@@ -31,3 +31,15 @@ rule table_waves:
         f"{RESULTS}/logs/table_waves.log",
     script:
         "../scripts/table_waves.py"
+
+
+rule table_currents:
+    input:
+        expand("{res}/metrics/current_{scene}.json", res=RESULTS, scene=runs_of("current")),
+    output:
+        csv=f"{RESULTS}/tables/currents.csv",
+        md=f"{RESULTS}/tables/currents.md",
+    log:
+        f"{RESULTS}/logs/table_currents.log",
+    script:
+        "../scripts/table_currents.py"

@@ -4,15 +4,17 @@ import sys
 import xarray as xr
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
-from sph.analysis.waves import wave_metrics  # noqa: E402
+from sph.analysis.waves import scene_current, target_height, wave_metrics  # noqa: E402
 
 ds = xr.open_dataset(snakemake.input.probes)  # noqa: F821
 cfg = json.loads(ds.attrs["scene_config_json"])
 pc = cfg["parts"]["piston"]
-m = wave_metrics(ds, pc["H"], pc["T"], cfg["fluid"]["depth"], snakemake.params.U)  # noqa: F821
+U = scene_current(cfg, snakemake.params.U)  # noqa: F821
+H = target_height(cfg, U)
+m = wave_metrics(ds, H, pc["T"], cfg["fluid"]["depth"], U)
 s = json.loads(open(snakemake.input.summary).read())  # noqa: F821
-m.update({"run": snakemake.wildcards.scene, "dp_m": s["dp_m"],  # noqa: F821
-          "H_over_dp": pc["H"] / s["dp_m"], "particles": s["particles"],
+m.update({"run": snakemake.wildcards.scene, "U_m_s": U, "dp_m": s["dp_m"],  # noqa: F821
+          "H_over_dp": H / s["dp_m"], "particles": s["particles"],
           "wall_s": s["wall_seconds"], "particle_steps_per_s": s["particle_steps_per_s"],
           "wall_s_per_simulated_s": s["wall_seconds"] / s["simulated_time_s"]})
 with open(snakemake.output.json, "w") as fh:  # noqa: F821

@@ -1,6 +1,7 @@
 """Wave profile at the x = 3L gauge and crest/trough velocity profiles there, against
 Stokes 2 and Fenton theory (labelled as theory; Umeyama's measured profiles are not
 available unless supplied under data/umeyama2011/measured/)."""
+import json
 import math
 import sys
 from pathlib import Path
@@ -13,11 +14,17 @@ import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
 from sph import theory  # noqa: E402
-from sph.analysis.waves import gauge_harmonics, phase_profile, velocity_stats  # noqa: E402
+from sph.analysis.waves import (gauge_harmonics, phase_profile, scene_current,  # noqa: E402
+                                target_height,
+                                velocity_stats)
 
 
-def main(probes, out_png, U=0.0, H=0.0234, T=1.0, d=0.30, gauge="g_3L"):
+def main(probes, out_png, U=None, gauge="g_3L"):
     ds = xr.open_dataset(probes)
+    cfg = json.loads(ds.attrs["scene_config_json"])
+    pc = cfg["parts"]["piston"]
+    U = scene_current(cfg, U)
+    H, T, d = target_height(cfg, U), pc["T"], cfg["fluid"]["depth"]
     omega = 2 * math.pi / T
     rows = {r["gauge"]: r for r in gauge_harmonics(ds, T, d, U)}
     g = list(map(str, ds["gauge"].values)).index(gauge)

@@ -1,0 +1,120 @@
+"""Current generator (issue 4): layout, refusals, and a coarse current-alone run.
+
+The run (dp = 0.02 m, 4 s) must carry the flux it is asked for: the recycled volume matches
+U d t, the particle count is exact, and the depth-mean velocity at x = 3L has the sign and the
+size of U. A generator with the wrong sign, a broken map (particles lost or duplicated), or
+buffers that do not move would each fail one of these.
+"""
+import json
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from sph.cli import main
+from sph.config import ConfigError, load_scene
+from sph.core import kinds
+from sph.solver import Simulation
+
+SCENE = "config/scenes/current_alone.yaml"
+
+
+def build(**kw):
+    kw.setdefault("resolution.dp", 0.02)
+    return Simulation(load_scene(SCENE, **kw))
+
+
+@pytest.mark.parametrize("U", [0.08, -0.08])
+def test_layout_follows_the_sign_of_U(U):
+    sim = build(**{"parts.current.U": U})
+    cur = next(p for p in sim.parts if p.name == "current")
+    xi = sim.x[sim.kind == kinds.BUFFER_IN]
+    xo = sim.x[sim.kind == kinds.BUFFER_OUT]
+    # both buffers hold n_b rows of n_col particles
+    assert len(xi) == len(xo) == cur.c["n_b"] * cur.n_col
+    if U > 0:
+        assert xi.mean() < 2.0 < xo.mean()
+    else:
+        assert xo.mean() < 2.0 < xi.mean()
+    # the flux-corrected channel velocity carries U d through n_col columns
+    assert cur.n_col * 0.02 * cur.Uc * np.sin(cur.theta) == pytest.approx(abs(U) * 0.30)
+    # the recycling map takes the outlet channel's bottom (depth n_b dp) onto the inlet's
+    a = cur.c["n_b"] * 0.02
+    zb = sim.z[sim.kind == kinds.BUFFER_OUT].min()
+    row_o = np.sort(xo[np.isclose(sim.z[sim.kind == kinds.BUFFER_OUT], zb)])
+    row_i = np.sort(xi[np.isclose(sim.z[sim.kind == kinds.BUFFER_IN], zb)])
+    assert (cur.x_out + cur.lam_out * a) - cur.shift == pytest.approx(cur.x_in + cur.lam_in * a)
+    # ... and the bottom rows, half a spacing above, line up after the map (the channels
+    # lean in opposite directions, so the rows are one spacing apart in x there)
+    assert np.allclose(row_o - cur.shift + 2 * cur.lam_out * 0.01, row_i)
+    # no wall particle left inside a channel; none overlaps another particle
+    pts = np.round(np.c_[sim.x, sim.z] / 0.02 - 0.5).astype(int)
+    assert len({tuple(p) for p in pts}) == sim.n
+
+
+@pytest.mark.parametrize("key,value,words", [
+    ("parts.current.x_downstream", 5.2, "overlaps the sponge"),
+    ("parts.current.x_upstream", 0.1, "paddle travel"),
+    ("parts.current.x_downstream", 1.0, "overlaps the upstream opening"),
+    ("parts.current.D", 0.02, "needs >= 2 columns"),
+    ("parts.current.n_b", 2, "kernel support"),
+])
+def test_bad_layouts_are_refused_by_key(key, value, words):
+    with pytest.raises(ConfigError) as e:
+        build(**{key: value})
+    assert key.split(".")[-1] in str(e.value) and words in str(e.value)
+
+
+def test_channel_past_the_right_wall_is_refused():
+    with pytest.raises(ConfigError, match="x_downstream must be <="):
+        build(**{"parts.current.x_downstream": 7.1})
+
+
+def test_blocking_current_is_refused_before_the_run():
+    with pytest.raises(ConfigError) as e:
+        Simulation(load_scene("config/scenes/wave_opposing_current.yaml",
+                              **{"resolution.dp": 0.02, "parts.current.U": -0.6}))
+    msg = str(e.value)
+    assert "parts.current.U" in msg and "block" in msg
+
+
+@pytest.fixture(scope="module")
+def current_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("current_alone")
+    rc = main(["run", SCENE, "--out", str(out), "--dp", "0.02", "--t-end", "4",
+               "--threads", "2"])
+    assert rc == 0
+    return xr.open_dataset(out / "probes.nc"), json.loads((out / "summary.json").read_text())
+
+
+def test_particle_count_is_exact(current_run):
+    ds, s = current_run
+    start, end = s["particles_start"], s["particles_end"]
+    assert sum(start.values()) == sum(end.values())
+    moving = ds["current_n_fluid"] + ds["current_n_inlet"] + ds["current_n_outlet"]
+    assert float(moving.max()) == float(moving.min())
+    assert float(ds["n_outside"].max()) == 0
+
+
+def test_recycled_volume_matches_the_flux(current_run):
+    ds, _ = current_run
+    t = ds["time"].values
+    t0 = ds.attrs["current_t0"]
+    # volume per unit width through the outlet bottom: U d (t - t0/2) after the ramp,
+    # delayed by the outlet buffer's transit time
+    vol = ds["current_recycled"].values * 0.02 ** 2
+    rel = vol[-1] / (0.08 * 0.30 * (t[-1] - 0.5 * t0))
+    assert 0.6 < rel < 1.1, rel
+    released = ds["current_released"].values * 0.02 ** 2
+    assert released[-1] / (0.08 * 0.30 * (t[-1] - 0.5 * t0)) == pytest.approx(1.0, abs=0.1)
+
+
+def test_depth_mean_velocity_at_3L(current_run):
+    ds, _ = current_run
+    late = ds.sel(time=slice(2.5, None))
+    ids = [str(p) for p in ds["probe"].values if str(p).startswith("u_z")]
+    u = late["u"].sel(probe=ids).mean("time").values
+    assert np.all(np.isfinite(u))
+    assert u.mean() == pytest.approx(0.08, rel=0.15), u
+    w = late["w"].sel(probe=ids).mean("time").values
+    assert np.max(np.abs(w)) < 0.2 * 0.08, w

@@ -1,0 +1,75 @@
+"""Current runs: the mean velocity profile at x = 3L against the target U, and the free
+surface at x = 3L during start-up (rigid lid on and off). Targets are targets: Umeyama's
+measured profiles are not available unless supplied under data/umeyama2011/measured/."""
+import json
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import xarray as xr  # noqa: E402
+
+from sph.analysis.current import default_window, profile_ids  # noqa: E402
+
+
+def label(run, ds):
+    c = json.loads(ds.attrs["scene_config_json"])["parts"]["current"]
+    return (f"SPH {run}: dp = {ds.attrs['dp_m']:g} m, θ = {c['theta_deg']:g}°, "
+            f"D = {c['D']:g} m, lid {'on' if c['rigid_lid'] else 'off'}")
+
+
+def main(runs, probes, out_profile, out_startup):
+    sets = [(r, xr.open_dataset(p)) for r, p in zip(runs, probes)]
+    fig, axs = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
+    U = None
+    for run, ds in sets:
+        a, b = default_window(ds)
+        ids = profile_ids(ds)
+        late = ds.sel(time=slice(a, b))
+        z = ds["probe_z"].sel(probe=ids).values
+        axs[0].plot(late["u"].sel(probe=ids).mean("time"), z, "o-", ms=3,
+                    label=label(run, ds) + f", mean {a:.0f}-{b:.0f} s")
+        axs[1].plot(late["w"].sel(probe=ids).mean("time"), z, "o-", ms=3, label=run)
+        U = json.loads(ds.attrs["scene_config_json"])["parts"]["current"]["U"]
+    if U is not None:
+        axs[0].axvline(U, color="k", ls="--", label=f"target U = {U:+.2f} m/s (Umeyama condition)")
+    axs[1].axvline(0.0, color="k", ls="--", label="target w = 0")
+    measured = sorted(Path("data/umeyama2011/measured").glob("*current*.csv"))
+    axs[0].set_title("Mean u at x = 3L" + ("" if measured else
+                                           " (no Umeyama measurements supplied)"))
+    axs[1].set_title("Mean w at x = 3L")
+    axs[0].set_xlabel("u [m/s]")
+    axs[1].set_xlabel("w [m/s]")
+    axs[0].set_ylabel("z above bed [m]")
+    for ax in axs:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(out_profile, dpi=130)
+
+    fig, axs = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
+    for run, ds in sets:
+        t0 = ds.attrs.get("current_t0", 0.0)
+        axs[0].plot(ds["time"], ds["eta"].sel(gauge="g_3L") * 1000, lw=0.9, label=label(run, ds))
+        dm = ds["u"].sel(probe=profile_ids(ds)).mean("probe")
+        axs[1].plot(ds["time"], dm, lw=0.9, label=run)
+    axs[0].axvline(t0, color="grey", ls=":", label=f"end of the ramp t0 = {t0:.2f} s")
+    axs[0].set_ylabel("η at x = 3L [mm]")
+    axs[1].set_ylabel("depth mean of the nine probes [m/s]")
+    if U is not None:
+        axs[1].axhline(U, color="k", ls="--", label=f"target U = {U:+.2f} m/s")
+    axs[1].set_xlabel("t [s]")
+    axs[0].set_title("Start-up of the current")
+    for ax in axs:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(out_startup, dpi=130)
+
+
+if "snakemake" in globals():
+    sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
+    main(snakemake.params.runs, snakemake.input, snakemake.output.profile,  # noqa: F821
+         snakemake.output.startup)  # noqa: F821
