@@ -1,28 +1,137 @@
-# Full reproduction on 2 cores (see README for the time each part takes).
+# Full reproduction on 2 cores: `snakemake --cores 2` (README: the time each part takes).
+# Run labels are [A-Za-z0-9_]+; each names a scene file, the analysis it gets, and overrides.
 results: results
 threads: 2
 scenes:
-  still_water:
-    scene: config/scenes/still_water.yaml
-    analysis: still_water
-    dp: 0.01
-    t_end: 10.0
-  dam_break:
-    scene: config/scenes/dam_break.yaml
-    analysis: dam_break
-    dp: 0.00365
-    t_end: 1.0
-    snapshot_every: 0.05
-  wave_alone:
-    scene: config/scenes/wave_alone.yaml
-    analysis: wave
-    dp: 0.01
+  still_water: {scene: config/scenes/still_water.yaml, analysis: still_water, dp: 0.01, t_end: 10.0}
+  dam_break: {scene: config/scenes/dam_break.yaml, analysis: dam_break, dp: 0.00365, t_end: 1.0, snapshot_every: 0.05}
+  wave_alone: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, t_end: 20.0}
+  current_alone: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.01, t_end: 20.0}
+  wave_following_current: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.01,
+    t_end: 20.0}
+  wave_opposing_current: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.01, t_end: 20.0}
+  wave_alone_dp002: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.02, t_end: 20.0}
+  wave_following_current_dp002: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.02,
+    t_end: 20.0}
+  wave_alone_dp0075: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.0075, t_end: 20.0}
+  wave_following_current_dp0075: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.0075,
+    t_end: 20.0}
+  current_alone_nolid:
+    scene: config/scenes/current_alone.yaml
+    analysis: current
+    dp: 0.02
     t_end: 20.0
-  wave_alone_dp002:
-    scene: config/scenes/wave_alone.yaml
+    set: [parts.current.rigid_lid=false]
+  current_alone_lid_dp002: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.02, t_end: 20.0}
+  current_alone_60s: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.02, t_end: 60.0}
+  sweep_current_th30_D10:
+    scene: config/scenes/current_alone.yaml
+    analysis: current
+    dp: 0.02
+    t_end: 20.0
+    set: &id001 [parts.current.theta_deg=30, parts.current.D=0.1]
+  sweep_following_th30_D10:
+    scene: config/scenes/wave_following_current.yaml
     analysis: wave
     dp: 0.02
     t_end: 20.0
+    set: *id001
+  sweep_current_th30_D20:
+    scene: config/scenes/current_alone.yaml
+    analysis: current
+    dp: 0.02
+    t_end: 20.0
+    set: &id002 [parts.current.theta_deg=30, parts.current.D=0.2]
+  sweep_following_th30_D20:
+    scene: config/scenes/wave_following_current.yaml
+    analysis: wave
+    dp: 0.02
+    t_end: 20.0
+    set: *id002
+  sweep_current_th30_D30:
+    scene: config/scenes/current_alone.yaml
+    analysis: current
+    dp: 0.02
+    t_end: 20.0
+    set: &id003 [parts.current.theta_deg=30, parts.current.D=0.3]
+  sweep_following_th30_D30:
+    scene: config/scenes/wave_following_current.yaml
+    analysis: wave
+    dp: 0.02
+    t_end: 20.0
+    set: *id003
+  sweep_current_th45_D10:
+    scene: config/scenes/current_alone.yaml
+    analysis: current
+    dp: 0.02
+    t_end: 20.0
+    set: &id004 [parts.current.theta_deg=45, parts.current.D=0.1]
+  sweep_following_th45_D10:
+    scene: config/scenes/wave_following_current.yaml
+    analysis: wave
+    dp: 0.02
+    t_end: 20.0
+    set: *id004
+  sweep_current_th45_D20:
+    scene: config/scenes/current_alone.yaml
+    analysis: current
+    dp: 0.02
+    t_end: 20.0
+    set: &id005 [parts.current.theta_deg=45, parts.current.D=0.2]
+  sweep_following_th45_D20:
+    scene: config/scenes/wave_following_current.yaml
+    analysis: wave
+    dp: 0.02
+    t_end: 20.0
+    set: *id005
+  sweep_current_th45_D30:
+    scene: config/scenes/current_alone.yaml
+    analysis: current
+    dp: 0.02
+    t_end: 20.0
+    set: &id006 [parts.current.theta_deg=45, parts.current.D=0.3]
+  sweep_following_th45_D30:
+    scene: config/scenes/wave_following_current.yaml
+    analysis: wave
+    dp: 0.02
+    t_end: 20.0
+    set: *id006
+  sweep_current_th60_D10:
+    scene: config/scenes/current_alone.yaml
+    analysis: current
+    dp: 0.02
+    t_end: 20.0
+    set: &id007 [parts.current.theta_deg=60, parts.current.D=0.1]
+  sweep_following_th60_D10:
+    scene: config/scenes/wave_following_current.yaml
+    analysis: wave
+    dp: 0.02
+    t_end: 20.0
+    set: *id007
+  sweep_current_th60_D20:
+    scene: config/scenes/current_alone.yaml
+    analysis: current
+    dp: 0.02
+    t_end: 20.0
+    set: &id008 [parts.current.theta_deg=60, parts.current.D=0.2]
+  sweep_following_th60_D20:
+    scene: config/scenes/wave_following_current.yaml
+    analysis: wave
+    dp: 0.02
+    t_end: 20.0
+    set: *id008
+  sweep_current_th60_D30:
+    scene: config/scenes/current_alone.yaml
+    analysis: current
+    dp: 0.02
+    t_end: 20.0
+    set: &id009 [parts.current.theta_deg=60, parts.current.D=0.3]
+  sweep_following_th60_D30:
+    scene: config/scenes/wave_following_current.yaml
+    analysis: wave
+    dp: 0.02
+    t_end: 20.0
+    set: *id009
   absorb_seed:
     scene: config/scenes/absorbing_paddle.yaml
     analysis: absorption
@@ -47,3 +156,10 @@ scenes:
     dp: 0.02
     t_end: 30.0
     set: [parts.piston.absorption=off]
+  hard_still_water_60s: {scene: config/scenes/hard/still_water_60s.yaml, analysis: stability}
+  hard_dam_break_return: {scene: config/scenes/hard/dam_break_return.yaml, analysis: stability}
+  hard_steep_wave: {scene: config/scenes/hard/steep_wave.yaml, analysis: stability}
+  hard_opposing_near_blocking: {scene: config/scenes/hard/opposing_near_blocking.yaml, analysis: stability}
+  hard_following_strong: {scene: config/scenes/hard/following_strong.yaml, analysis: stability}
+  hard_coarsest: {scene: config/scenes/hard/coarsest.yaml, analysis: stability}
+  hard_cfl_max: {scene: config/scenes/hard/cfl_max.yaml, analysis: stability}

@@ -30,3 +30,28 @@ scenes:
     dp: 0.02
     t_end: 8.0
     set: [parts.piston.absorption=off]
+  current_alone:
+    scene: config/scenes/current_alone.yaml
+    analysis: current
+    dp: 0.02
+    t_end: 4.0
+  current_alone_nolid:
+    scene: config/scenes/current_alone.yaml
+    analysis: current
+    dp: 0.02
+    t_end: 4.0
+    set: [parts.current.rigid_lid=false]
+  wave_following_current:
+    scene: config/scenes/wave_following_current.yaml
+    analysis: wave
+    dp: 0.02
+    t_end: 11.0
+  hard_coarsest:
+    scene: config/scenes/hard/coarsest.yaml
+    analysis: stability
+    t_end: 5.0
+  hard_cfl_max:
+    scene: config/scenes/hard/cfl_max.yaml
+    analysis: stability
+    dp: 0.0073
+    t_end: 0.3

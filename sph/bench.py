@@ -3,7 +3,9 @@
 Each size: build a closed tank 4 d long with water depth d at dp = 0.01 m (d chosen so that
 fluid + walls is about N), run warm-up steps (compilation excluded), then time ``steps``
 steps ``repeats`` times and report the median particle-steps per second. One force
-evaluation per step (Verlet).
+evaluation per step. In the same call, interleaved with ours, a bare reference loop (cell-list
+rebuild + one WCSPH force pass with density diffusion, nothing else) is timed on the same
+particles; the ratio of the two is the figure that the machine's noise moves least.
 """
 from __future__ import annotations
 
@@ -12,6 +14,8 @@ import math
 import statistics
 import sys
 import time
+
+from ._numba import njit_parallel, prange
 
 
 def tank_config(n_target: int, h_over_dp: float, dp: float = 0.01) -> dict:
@@ -29,6 +33,77 @@ def tank_config(n_target: int, h_over_dp: float, dp: float = 0.01) -> dict:
         "fluid": {"depth": d},
         "run": {"t_end": 1.0e3, "progress_every": 0.0},
     })
+
+
+@njit_parallel
+def _reference_forces(x, z, u, w, rho, cell, cell_start, nx, nz, h, mass, alpha, c0, rho0,
+                      alpha_d, delta, ax, az, drho):
+    """The bare reference: one WCSPH gather pass (pressure, Monaghan viscosity, continuity,
+    density diffusion) over all particles alike, nothing else: no particle kinds, no XSPH,
+    no time-step bound, no boundary treatment. What the engine's step is compared with."""
+    b = rho0 * c0 * c0 / 7.0
+    r2max = 4.0 * h * h
+    eta2 = 0.01 * h * h
+    dd = 2.0 * delta * h * c0
+    for i in prange(x.shape[0]):
+        c = cell[i]
+        cx = c % nx
+        cz = c // nx
+        xa = max(cx - 1, 0)
+        xb = min(cx + 1, nx - 1)
+        ri = rho[i] / rho0
+        pi = b * (ri ** 7 - 1.0) / (rho[i] * rho[i])
+        sax = 0.0
+        saz = 0.0
+        sdr = 0.0
+        for rz in range(max(cz - 1, 0), min(cz + 2, nz)):
+            for j in range(cell_start[rz * nx + xa], cell_start[rz * nx + xb + 1]):
+                dx = x[i] - x[j]
+                dz = z[i] - z[j]
+                r2 = dx * dx + dz * dz
+                if r2 >= r2max or j == i:
+                    continue
+                q = math.sqrt(r2) / h
+                t = 1.0 - 0.5 * q
+                f = -5.0 * alpha_d * q * t * t * t / (h * h)  # Wendland C2 dW/dr / r
+                du = u[i] - u[j]
+                dw = w[i] - w[j]
+                vr = du * dx + dw * dz
+                rj = rho[j] / rho0
+                pij = pi + b * (rj ** 7 - 1.0) / (rho[j] * rho[j])
+                if vr < 0.0:
+                    pij -= alpha * 2.0 * c0 * (h * vr / (r2 + eta2)) / (rho[i] + rho[j])
+                sax -= pij * f * dx
+                saz -= pij * f * dz
+                sdr += vr * f + dd * (rho[i] - rho[j]) * f / rho[j]
+        ax[i] = mass * sax
+        az[i] = mass * saz
+        drho[i] = mass * sdr
+
+
+def time_reference(sim, steps: int) -> float:
+    """Wall time of ``steps`` bare reference steps (cell-list rebuild + one force pass) on
+    the particles of ``sim``."""
+    import numpy as np
+    from .core.neighbours import compute_cells, counting_sort, gather_rows
+    g, k = sim.grid, sim.k
+    S = sim.S[:5].copy()
+    S2 = np.empty_like(S)
+    cell = np.empty(sim.n, np.int64)
+    perm = np.empty(sim.n, np.int64)
+    count = np.empty(g.ncell + 1, np.int64)
+    start = np.empty(g.ncell + 1, np.int64)
+    ax, az, drho = np.zeros(sim.n), np.zeros(sim.n), np.zeros(sim.n)
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        compute_cells(S[0], S[1], g.x0, g.z0, 1.0 / g.s, g.nx, g.nz, cell)
+        counting_sort(cell, g.ncell, perm, start, count)
+        gather_rows(S, perm, S2)
+        S, S2 = S2, S
+        compute_cells(S[0], S[1], g.x0, g.z0, 1.0 / g.s, g.nx, g.nz, cell)
+        _reference_forces(S[0], S[1], S[2], S[3], S[4], cell, start, g.nx, g.nz, k.h,
+                          k.mass, k.alpha, k.c0, k.rho0, sim.alpha_d, sim.delta, ax, az, drho)
+    return time.perf_counter() - t0
 
 
 def time_steps(sim, steps: int) -> float:
@@ -49,21 +124,30 @@ def main(a) -> int:
     print(f"# sph bench: still-water tank, h/dp = {a.h_over_dp}, {threads} thread(s), "
           f"{a.steps} steps x {a.repeats} repeats (median)", flush=True)
     print(f"{'particles':>10} {'h/dp':>6} {'threads':>7} {'steps':>6} "
-          f"{'M p-steps/s':>12} {'wall s':>8} {'bytes/particle':>15}", flush=True)
+          f"{'M p-steps/s':>12} {'wall s':>8} {'bytes/particle':>15} "
+          f"{'reference M/s':>14} {'ratio':>6}", flush=True)
     for n in sizes:
         sim = Simulation(tank_config(n, a.h_over_dp))
         time_steps(sim, 5)  # compile and settle
-        walls = [time_steps(sim, a.steps) for _ in range(a.repeats)]
+        time_reference(sim, 2)
+        walls, refs = [], []
+        for _ in range(a.repeats):  # interleaved, so that both see the same machine load
+            walls.append(time_steps(sim, a.steps))
+            refs.append(time_reference(sim, a.steps))
         wall = statistics.median(walls)
         rate = sim.n * a.steps / wall
+        ref_rate = sim.n * a.steps / statistics.median(refs)
         mem = sum(v.nbytes for v in vars(sim).values() if hasattr(v, "nbytes"))
         row = {"particles": sim.n, "h_over_dp": a.h_over_dp, "threads": threads,
                "steps": a.steps, "particle_steps_per_s": rate,
                "force_evaluations_per_step": 1, "wall_s_median": wall,
-               "wall_s_all": walls, "bytes_per_particle": mem / sim.n}
+               "wall_s_all": walls, "bytes_per_particle": mem / sim.n,
+               "reference_particle_steps_per_s": ref_rate,
+               "ratio_to_reference": rate / ref_rate}
         rows.append(row)
         print(f"{sim.n:>10d} {a.h_over_dp:>6.3f} {threads:>7d} {a.steps:>6d} "
-              f"{rate / 1e6:>12.3f} {wall:>8.3f} {mem / sim.n:>15.0f}", flush=True)
+              f"{rate / 1e6:>12.3f} {wall:>8.3f} {mem / sim.n:>15.0f} "
+              f"{ref_rate / 1e6:>14.3f} {rate / ref_rate:>6.2f}", flush=True)
     if a.json:
         with open(a.json, "w") as fh:
             json.dump(rows, fh, indent=2)

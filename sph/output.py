@@ -32,10 +32,16 @@ _SRC = Path(__file__).resolve().parent
 
 
 def source_hash() -> str:
-    """SHA-256 over the package's .py files (the workflow reruns when it changes)."""
+    """SHA-256 over the package's .py files that decide a simulation's result (the workflow
+    reruns the simulations when it changes): everything in ``sph/`` except the analysis
+    (``sph/analysis/``, which reruns the analyses through their own rules) and the
+    benchmark (``sph/bench.py``)."""
     h = hashlib.sha256()
     for p in sorted(_SRC.rglob("*.py")):
-        h.update(p.relative_to(_SRC).as_posix().encode())
+        rel = p.relative_to(_SRC).as_posix()
+        if rel.startswith("analysis/") or rel == "bench.py":
+            continue
+        h.update(rel.encode())
         h.update(p.read_bytes())
     return h.hexdigest()[:16]
 

@@ -100,10 +100,11 @@ def sample_points(px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, n
 
 
 @njit
-def diagnostics(x, z, u, w, rho, kind, xmin, xmax, zmin, mass):
+def diagnostics(x, z, u, w, rho, kind, xmin, xmax, zmin, mass, rho0):
     """Fluid diagnostics: mean and max speed, min and max density, kinetic energy [J/m],
     potential energy m g z sum without g [kg m], count outside the tank box, largest x,
-    and whether any state value is not finite."""
+    whether any state value is not finite, mean density, and the fraction of fluid
+    particles whose density is off rho0 by more than 3 %."""
     n_f = 0
     ssum = 0.0
     smax = 0.0
@@ -112,6 +113,8 @@ def diagnostics(x, z, u, w, rho, kind, xmin, xmax, zmin, mass):
     ek = 0.0
     ez = 0.0
     nout = 0
+    rsum = 0.0
+    n3 = 0
     front = -1e300
     bad = False
     for i in range(x.shape[0]):
@@ -126,6 +129,9 @@ def diagnostics(x, z, u, w, rho, kind, xmin, xmax, zmin, mass):
         ssum += s
         if s > smax:
             smax = s
+        rsum += rho[i]
+        if abs(rho[i] - rho0) > 0.03 * rho0:
+            n3 += 1
         if rho[i] < rmin:
             rmin = rho[i]
         if rho[i] > rmax:
@@ -137,7 +143,9 @@ def diagnostics(x, z, u, w, rho, kind, xmin, xmax, zmin, mass):
         if x[i] > front:
             front = x[i]
     mean = ssum / n_f if n_f > 0 else 0.0
-    return mean, smax, rmin, rmax, ek, ez, nout, front, bad
+    rmean = rsum / n_f if n_f > 0 else 0.0
+    f3 = n3 / n_f if n_f > 0 else 0.0
+    return mean, smax, rmin, rmax, ek, ez, nout, front, bad, rmean, f3
 
 
 DIAG_VARS = {
@@ -146,6 +154,8 @@ DIAG_VARS = {
     "fluid_speed_max": ("largest speed of a fluid particle", "m s-1"),
     "fluid_rho_min": ("smallest fluid density", "kg m-3"),
     "fluid_rho_max": ("largest fluid density", "kg m-3"),
+    "fluid_rho_mean": ("mean fluid density", "kg m-3"),
+    "fluid_rho_off_3pct": ("fraction of fluid particles with |rho/rho0 - 1| > 3 %", "1"),
     "kinetic_energy": ("kinetic energy of the fluid per unit width", "J m-1"),
     "potential_energy": ("potential energy m g z of the fluid per unit width", "J m-1"),
     "n_outside": ("fluid particles outside the tank (beyond the walls or below the bed)", "1"),

@@ -263,12 +263,15 @@ class Recorder:
             self.series["w"][i] = self._w
             self.series["p"][i] = self._p
         xmin, xmax, zmin = sim.tank_box
-        d = pr.diagnostics(S[0], S[1], S[2], S[3], S[4], sim.kind, xmin, xmax, zmin, k.mass)
-        (mean, smax, rmin, rmax, ek, ez, nout, front, bad) = d
+        d = pr.diagnostics(S[0], S[1], S[2], S[3], S[4], sim.kind, xmin, xmax, zmin, k.mass,
+                           k.rho0)
+        (mean, smax, rmin, rmax, ek, ez, nout, front, bad, rmean, f3) = d
         for name, v in zip(("fluid_speed_mean", "fluid_speed_max", "fluid_rho_min",
                             "fluid_rho_max", "kinetic_energy", "potential_energy",
-                            "n_outside", "front_x", "dt"),
-                           (mean, smax, rmin, rmax, ek, ez * k.g, nout, front, sim.dt)):
+                            "n_outside", "front_x", "dt", "fluid_rho_mean",
+                            "fluid_rho_off_3pct"),
+                           (mean, smax, rmin, rmax, ek, ez * k.g, nout, front, sim.dt, rmean,
+                            f3)):
             self.series[name][i] = v
         for p in sim.parts:
             for name, v in p.sample(sim).items():

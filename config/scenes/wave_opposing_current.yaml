@@ -13,6 +13,12 @@ resolution:
 physics:
   h_over_dp: 2.0
   delta: 0.1
+  # alpha 0.003 and free-slip walls: artificial viscosity is what damps the waves
+  # (wave_alone, dp = 0.02 m, 20 s: H at 3L -21.1 % with alpha = 0.01, -13.5 % with 0.003,
+  # -12.4 % adding free slip, -11.2 % with 0.001 and free slip); with the DBC no-slip bed the
+  # current's profile at 3L shears to 0.049-0.099 m/s (README, "Currents")
+  alpha: 0.003
+  wall_viscosity: 0.0
 
 tank:
   length: 7.5

@@ -1,6 +1,7 @@
 rule analyse_wave:
     """Error metrics of one wave run against Fenton theory (DESIGN 5)."""
     input:
+        code=ANALYSIS_CODE,
         probes=f"{RESULTS}/runs/{{scene}}/probes.nc",
         summary=f"{RESULTS}/runs/{{scene}}/summary.json",
     output:
@@ -16,6 +17,7 @@ rule analyse_wave:
 rule analyse_current:
     """Metrics of one current run: profile at x = 3L against U, flux, count, surface."""
     input:
+        code=ANALYSIS_CODE,
         probes=f"{RESULTS}/runs/{{scene}}/probes.nc",
         summary=f"{RESULTS}/runs/{{scene}}/summary.json",
     output:

@@ -6,7 +6,10 @@ sys.path.insert(0, str(Path(workflow.basedir)))
 from sph.output import source_hash  # noqa: E402
 
 RESULTS = config["results"]
-SPH_HASH = source_hash()
+SPH_HASH = source_hash()  # simulation code only (sph/ less sph/analysis/ and sph/bench.py)
+# analysis code and theory: rules that use them list them as inputs, so editing them reruns
+# the analyses and figures, not the simulations
+ANALYSIS_CODE = sorted(str(p) for p in Path("sph/analysis").glob("*.py")) + ["sph/theory.py"]
 PY = sys.executable
 
 
@@ -41,6 +44,8 @@ def all_targets():
     if runs_of("current"):
         out += [f"{RESULTS}/tables/currents.csv", f"{RESULTS}/figures/current_profiles.png",
                 f"{RESULTS}/figures/current_startup.png"]
+    if runs_of("stability"):
+        out.append(f"{RESULTS}/tables/stability.csv")
     if runs_of("absorption"):
         out += [f"{RESULTS}/tables/absorption.csv", f"{RESULTS}/figures/absorption.png"]
     return out

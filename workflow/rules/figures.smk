@@ -1,5 +1,6 @@
 rule figure_dam_break_front:
     input:
+        code=ANALYSIS_CODE,
         probes=f"{RESULTS}/runs/dam_break/probes.nc",
         reference="data/dam_break_koshizuka_oka_1996.csv",
     output:
@@ -13,6 +14,7 @@ rule figure_dam_break_front:
 
 rule figure_wave_profiles:
     input:
+        code=ANALYSIS_CODE,
         probes=f"{RESULTS}/runs/{{scene}}/probes.nc",
     output:
         png=f"{RESULTS}/figures/wave_profiles_{{scene}}.png",
@@ -27,7 +29,8 @@ rule figure_wave_profiles:
 rule absorption:
     """Incident height at 3L from the three-gauge split, per absorption mode: table + figure."""
     input:
-        expand("{res}/runs/{scene}/probes.nc", res=RESULTS, scene=runs_of("absorption")),
+        code=ANALYSIS_CODE,
+        probes=expand("{res}/runs/{scene}/probes.nc", res=RESULTS, scene=runs_of("absorption")),
     output:
         csv=f"{RESULTS}/tables/absorption.csv",
         md=f"{RESULTS}/tables/absorption.md",
@@ -41,7 +44,8 @@ rule absorption:
 rule figure_current:
     """Mean velocity profile at 3L against U, and start-up with and without the rigid lid."""
     input:
-        expand("{res}/runs/{scene}/probes.nc", res=RESULTS, scene=runs_of("current")),
+        code=ANALYSIS_CODE,
+        probes=expand("{res}/runs/{scene}/probes.nc", res=RESULTS, scene=runs_of("current")),
     output:
         profile=f"{RESULTS}/figures/current_profiles.png",
         startup=f"{RESULTS}/figures/current_startup.png",

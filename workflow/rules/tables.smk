@@ -1,5 +1,6 @@
 rule table_still_water:
     input:
+        code=ANALYSIS_CODE,
         probes=f"{RESULTS}/runs/still_water/probes.nc",
     output:
         csv=f"{RESULTS}/tables/still_water.csv",
@@ -43,3 +44,22 @@ rule table_currents:
         f"{RESULTS}/logs/table_currents.log",
     script:
         "../scripts/table_currents.py"
+
+
+rule table_stability:
+    """Hard cases (issue 7): NaN, particle count, particles out, density, energy."""
+    input:
+        code=ANALYSIS_CODE,
+        probes=expand("{res}/runs/{scene}/probes.nc", res=RESULTS, scene=runs_of("stability")),
+        summaries=expand("{res}/runs/{scene}/summary.json", res=RESULTS,
+                         scene=runs_of("stability")),
+    output:
+        csv=f"{RESULTS}/tables/stability.csv",
+        md=f"{RESULTS}/tables/stability.md",
+        png=f"{RESULTS}/figures/stability.png",
+    log:
+        f"{RESULTS}/logs/table_stability.log",
+    params:
+        runs=runs_of("stability"),
+    script:
+        "../scripts/table_stability.py"

@@ -15,7 +15,7 @@ from sph.analysis.waves import incident_envelope  # noqa: E402
 
 rows = []
 fig, axs = plt.subplots(1, 2, figsize=(11, 4))
-for f in snakemake.input:  # noqa: F821
+for f in snakemake.input.probes:  # noqa: F821
     ds = xr.open_dataset(f)
     cfg = json.loads(ds.attrs["scene_config_json"])
     pc = cfg["parts"]["piston"]

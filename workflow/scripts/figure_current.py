@@ -71,5 +71,5 @@ def main(runs, probes, out_profile, out_startup):
 
 if "snakemake" in globals():
     sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
-    main(snakemake.params.runs, snakemake.input, snakemake.output.profile,  # noqa: F821
+    main(snakemake.params.runs, snakemake.input.probes, snakemake.output.profile,  # noqa: F821
          snakemake.output.startup)  # noqa: F821

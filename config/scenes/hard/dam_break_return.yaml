@@ -1,0 +1,17 @@
+# Hard case: dam break through the impact on the far wall (T = 2.96) and the
+# return flow, to t = 1.5 s (T = 17.4).
+# Generated from the scene named in 'description'; judged by workflow rule
+# table_stability (config/config.yaml, scenes with analysis: stability).
+name: hard_dam_break_return
+description: dam_break.yaml through the impact and the return flow
+reference: Koshizuka S., Oka Y. (1996) Nucl. Sci. Eng. 123, 421-434
+resolution: {dp: 0.00365}
+physics: {h_over_dp: 2.0, delta: 0.1, kappa: 10.0, alpha: 0.01, eps: 0.5, cfl: 0.2, shepard_every: 0}
+tank: {length: 0.584, height: 1.168}
+fluid: {x0: 0.0, x1: 0.146, depth: 0.292}
+run: {t_end: 1.5, probe_every: 0.005, snapshot_every: 0.05}
+probes:
+  front: true
+  gauges:
+  - {id: g_0.5a, x: 0.073}
+  - {id: g_3a, x: 0.438}
