@@ -1,6 +1,8 @@
 # SPH numerical wave-current tank: validation workflow (thin top level).
 #   snakemake --cores 2                                  full reproduction (config/config.yaml)
 #   snakemake --cores 2 --configfile config/smoke.yaml   coarse smoke run (CI)
+#   snakemake --report results/report.html              figures and tables in one page
+#   snakemake --workflow-profile workflow/profiles/slurm --configfile config/cluster.yaml
 from snakemake.utils import validate
 
 # the full config unless one is named on the command line (Snakemake would merge the two)
@@ -9,6 +11,8 @@ if not config:
     configfile: "config/config.yaml"
 
 validate(config, "workflow/schemas/config.schema.json")
+
+report: "workflow/report/workflow.rst"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"

@@ -29,109 +29,109 @@ scenes:
     analysis: current
     dp: 0.02
     t_end: 20.0
-    set: &id001 [parts.current.theta_deg=30, parts.current.D=0.1]
+    set: [parts.current.theta_deg=30, parts.current.D=0.1, parts.current.x_downstream=4.6]
   sweep_following_th30_D10:
     scene: config/scenes/wave_following_current.yaml
     analysis: wave
     dp: 0.02
     t_end: 20.0
-    set: *id001
+    set: [parts.current.theta_deg=30, parts.current.D=0.1, parts.current.x_downstream=4.6]
   sweep_current_th30_D20:
     scene: config/scenes/current_alone.yaml
     analysis: current
     dp: 0.02
     t_end: 20.0
-    set: &id002 [parts.current.theta_deg=30, parts.current.D=0.2]
+    set: [parts.current.theta_deg=30, parts.current.D=0.2, parts.current.x_downstream=4.6]
   sweep_following_th30_D20:
     scene: config/scenes/wave_following_current.yaml
     analysis: wave
     dp: 0.02
     t_end: 20.0
-    set: *id002
+    set: [parts.current.theta_deg=30, parts.current.D=0.2, parts.current.x_downstream=4.6]
   sweep_current_th30_D30:
     scene: config/scenes/current_alone.yaml
     analysis: current
     dp: 0.02
     t_end: 20.0
-    set: &id003 [parts.current.theta_deg=30, parts.current.D=0.3]
+    set: [parts.current.theta_deg=30, parts.current.D=0.3, parts.current.x_downstream=4.6]
   sweep_following_th30_D30:
     scene: config/scenes/wave_following_current.yaml
     analysis: wave
     dp: 0.02
     t_end: 20.0
-    set: *id003
+    set: [parts.current.theta_deg=30, parts.current.D=0.3, parts.current.x_downstream=4.6]
   sweep_current_th45_D10:
     scene: config/scenes/current_alone.yaml
     analysis: current
     dp: 0.02
     t_end: 20.0
-    set: &id004 [parts.current.theta_deg=45, parts.current.D=0.1]
+    set: [parts.current.theta_deg=45, parts.current.D=0.1, parts.current.x_downstream=4.6]
   sweep_following_th45_D10:
     scene: config/scenes/wave_following_current.yaml
     analysis: wave
     dp: 0.02
     t_end: 20.0
-    set: *id004
+    set: [parts.current.theta_deg=45, parts.current.D=0.1, parts.current.x_downstream=4.6]
   sweep_current_th45_D20:
     scene: config/scenes/current_alone.yaml
     analysis: current
     dp: 0.02
     t_end: 20.0
-    set: &id005 [parts.current.theta_deg=45, parts.current.D=0.2]
+    set: [parts.current.theta_deg=45, parts.current.D=0.2, parts.current.x_downstream=4.6]
   sweep_following_th45_D20:
     scene: config/scenes/wave_following_current.yaml
     analysis: wave
     dp: 0.02
     t_end: 20.0
-    set: *id005
+    set: [parts.current.theta_deg=45, parts.current.D=0.2, parts.current.x_downstream=4.6]
   sweep_current_th45_D30:
     scene: config/scenes/current_alone.yaml
     analysis: current
     dp: 0.02
     t_end: 20.0
-    set: &id006 [parts.current.theta_deg=45, parts.current.D=0.3]
+    set: [parts.current.theta_deg=45, parts.current.D=0.3, parts.current.x_downstream=4.6]
   sweep_following_th45_D30:
     scene: config/scenes/wave_following_current.yaml
     analysis: wave
     dp: 0.02
     t_end: 20.0
-    set: *id006
+    set: [parts.current.theta_deg=45, parts.current.D=0.3, parts.current.x_downstream=4.6]
   sweep_current_th60_D10:
     scene: config/scenes/current_alone.yaml
     analysis: current
     dp: 0.02
     t_end: 20.0
-    set: &id007 [parts.current.theta_deg=60, parts.current.D=0.1]
+    set: [parts.current.theta_deg=60, parts.current.D=0.1, parts.current.x_downstream=4.6]
   sweep_following_th60_D10:
     scene: config/scenes/wave_following_current.yaml
     analysis: wave
     dp: 0.02
     t_end: 20.0
-    set: *id007
+    set: [parts.current.theta_deg=60, parts.current.D=0.1, parts.current.x_downstream=4.6]
   sweep_current_th60_D20:
     scene: config/scenes/current_alone.yaml
     analysis: current
     dp: 0.02
     t_end: 20.0
-    set: &id008 [parts.current.theta_deg=60, parts.current.D=0.2]
+    set: [parts.current.theta_deg=60, parts.current.D=0.2, parts.current.x_downstream=4.6]
   sweep_following_th60_D20:
     scene: config/scenes/wave_following_current.yaml
     analysis: wave
     dp: 0.02
     t_end: 20.0
-    set: *id008
+    set: [parts.current.theta_deg=60, parts.current.D=0.2, parts.current.x_downstream=4.6]
   sweep_current_th60_D30:
     scene: config/scenes/current_alone.yaml
     analysis: current
     dp: 0.02
     t_end: 20.0
-    set: &id009 [parts.current.theta_deg=60, parts.current.D=0.3]
+    set: [parts.current.theta_deg=60, parts.current.D=0.3, parts.current.x_downstream=4.6]
   sweep_following_th60_D30:
     scene: config/scenes/wave_following_current.yaml
     analysis: wave
     dp: 0.02
     t_end: 20.0
-    set: *id009
+    set: [parts.current.theta_deg=60, parts.current.D=0.3, parts.current.x_downstream=4.6]
   absorb_seed:
     scene: config/scenes/absorbing_paddle.yaml
     analysis: absorption
@@ -163,3 +163,6 @@ scenes:
   hard_following_strong: {scene: config/scenes/hard/following_strong.yaml, analysis: stability}
   hard_coarsest: {scene: config/scenes/hard/coarsest.yaml, analysis: stability}
   hard_cfl_max: {scene: config/scenes/hard/cfl_max.yaml, analysis: stability}
+convergence:
+  wave_alone: [wave_alone_dp002, wave_alone, wave_alone_dp0075]
+  wave_following_current: [wave_following_current_dp002, wave_following_current, wave_following_current_dp0075]

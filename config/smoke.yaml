@@ -55,3 +55,26 @@ scenes:
     analysis: stability
     dp: 0.0073
     t_end: 0.3
+  conv_steep_dp002:
+    scene: config/scenes/hard/steep_wave.yaml
+    analysis: wave
+    dp: 0.02
+    t_end: 12.0
+  conv_steep_dp003:
+    scene: config/scenes/hard/steep_wave.yaml
+    analysis: wave
+    dp: 0.03
+    t_end: 12.0
+  conv_steep_dp004:
+    scene: config/scenes/hard/steep_wave.yaml
+    analysis: wave
+    dp: 0.04
+    t_end: 12.0
+  sweep_current_th30_D20:
+    scene: config/scenes/current_alone.yaml
+    analysis: current
+    dp: 0.02
+    t_end: 3.0
+    set: [parts.current.theta_deg=30, parts.current.D=0.2, parts.current.x_downstream=4.6]
+convergence:
+  steep_wave: [conv_steep_dp002, conv_steep_dp003, conv_steep_dp004]

@@ -10,6 +10,8 @@ rule analyse_wave:
         f"{RESULTS}/logs/analyse_wave_{{scene}}.log",
     params:
         U=lambda wc: config["scenes"][wc.scene].get("U"),
+    conda:
+        "../envs/sph.yaml"
     script:
         "../scripts/analyse_wave.py"
 
@@ -24,5 +26,7 @@ rule analyse_current:
         json=f"{RESULTS}/metrics/current_{{scene}}.json",
     log:
         f"{RESULTS}/logs/analyse_current_{{scene}}.log",
+    conda:
+        "../envs/sph.yaml"
     script:
         "../scripts/analyse_current.py"

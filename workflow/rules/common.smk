@@ -44,6 +44,12 @@ def all_targets():
     if runs_of("current"):
         out += [f"{RESULTS}/tables/currents.csv", f"{RESULTS}/figures/current_profiles.png",
                 f"{RESULTS}/figures/current_startup.png"]
+    if any(r.startswith("sweep_") for r in config["scenes"]):
+        out.append(f"{RESULTS}/tables/sweep.csv")
+    if config.get("convergence"):
+        out.append(f"{RESULTS}/tables/convergence.csv")
+    if runs_of("wave") or runs_of("current"):
+        out.append(f"{RESULTS}/tables/speed_error.csv")
     if runs_of("stability"):
         out.append(f"{RESULTS}/tables/stability.csv")
     if runs_of("absorption"):

@@ -4,10 +4,12 @@ rule figure_dam_break_front:
         probes=f"{RESULTS}/runs/dam_break/probes.nc",
         reference="data/dam_break_koshizuka_oka_1996.csv",
     output:
-        png=f"{RESULTS}/figures/dam_break_front.png",
+        png=report(f"{RESULTS}/figures/dam_break_front.png", category="figures"),
         csv=f"{RESULTS}/tables/dam_break_front.csv",
     log:
         f"{RESULTS}/logs/figure_dam_break_front.log",
+    conda:
+        "../envs/sph.yaml"
     script:
         "../scripts/figure_dam_break_front.py"
 
@@ -17,11 +19,13 @@ rule figure_wave_profiles:
         code=ANALYSIS_CODE,
         probes=f"{RESULTS}/runs/{{scene}}/probes.nc",
     output:
-        png=f"{RESULTS}/figures/wave_profiles_{{scene}}.png",
+        png=report(f"{RESULTS}/figures/wave_profiles_{{scene}}.png", category="figures"),
     log:
         f"{RESULTS}/logs/figure_wave_profiles_{{scene}}.log",
     params:
         U=lambda wc: config["scenes"][wc.scene].get("U"),
+    conda:
+        "../envs/sph.yaml"
     script:
         "../scripts/figure_wave_profiles.py"
 
@@ -34,9 +38,11 @@ rule absorption:
     output:
         csv=f"{RESULTS}/tables/absorption.csv",
         md=f"{RESULTS}/tables/absorption.md",
-        png=f"{RESULTS}/figures/absorption.png",
+        png=report(f"{RESULTS}/figures/absorption.png", category="figures"),
     log:
         f"{RESULTS}/logs/absorption.log",
+    conda:
+        "../envs/sph.yaml"
     script:
         "../scripts/absorption.py"
 
@@ -47,11 +53,13 @@ rule figure_current:
         code=ANALYSIS_CODE,
         probes=expand("{res}/runs/{scene}/probes.nc", res=RESULTS, scene=runs_of("current")),
     output:
-        profile=f"{RESULTS}/figures/current_profiles.png",
-        startup=f"{RESULTS}/figures/current_startup.png",
+        profile=report(f"{RESULTS}/figures/current_profiles.png", category="figures"),
+        startup=report(f"{RESULTS}/figures/current_startup.png", category="figures"),
     log:
         f"{RESULTS}/logs/figure_current.log",
     params:
         runs=runs_of("current"),
+    conda:
+        "../envs/sph.yaml"
     script:
         "../scripts/figure_current.py"

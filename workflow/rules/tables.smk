@@ -3,9 +3,11 @@ rule table_still_water:
         code=ANALYSIS_CODE,
         probes=f"{RESULTS}/runs/still_water/probes.nc",
     output:
-        csv=f"{RESULTS}/tables/still_water.csv",
+        csv=report(f"{RESULTS}/tables/still_water.csv", category="tables"),
     log:
         f"{RESULTS}/logs/table_still_water.log",
+    conda:
+        "../envs/sph.yaml"
     script:
         "../scripts/table_still_water.py"
 
@@ -15,9 +17,11 @@ rule table_runs:
     input:
         expand("{res}/runs/{scene}/summary.json", res=RESULTS, scene=list(config["scenes"])),
     output:
-        csv=f"{RESULTS}/tables/runs.csv",
+        csv=report(f"{RESULTS}/tables/runs.csv", category="tables"),
     log:
         f"{RESULTS}/logs/table_runs.log",
+    conda:
+        "../envs/sph.yaml"
     script:
         "../scripts/table_runs.py"
 
@@ -26,10 +30,12 @@ rule table_waves:
     input:
         expand("{res}/metrics/wave_{scene}.json", res=RESULTS, scene=runs_of("wave")),
     output:
-        csv=f"{RESULTS}/tables/waves.csv",
+        csv=report(f"{RESULTS}/tables/waves.csv", category="tables"),
         md=f"{RESULTS}/tables/waves.md",
     log:
         f"{RESULTS}/logs/table_waves.log",
+    conda:
+        "../envs/sph.yaml"
     script:
         "../scripts/table_waves.py"
 
@@ -38,10 +44,12 @@ rule table_currents:
     input:
         expand("{res}/metrics/current_{scene}.json", res=RESULTS, scene=runs_of("current")),
     output:
-        csv=f"{RESULTS}/tables/currents.csv",
+        csv=report(f"{RESULTS}/tables/currents.csv", category="tables"),
         md=f"{RESULTS}/tables/currents.md",
     log:
         f"{RESULTS}/logs/table_currents.log",
+    conda:
+        "../envs/sph.yaml"
     script:
         "../scripts/table_currents.py"
 
@@ -54,12 +62,64 @@ rule table_stability:
         summaries=expand("{res}/runs/{scene}/summary.json", res=RESULTS,
                          scene=runs_of("stability")),
     output:
-        csv=f"{RESULTS}/tables/stability.csv",
+        csv=report(f"{RESULTS}/tables/stability.csv", category="tables"),
         md=f"{RESULTS}/tables/stability.md",
-        png=f"{RESULTS}/figures/stability.png",
+        png=report(f"{RESULTS}/figures/stability.png", category="figures"),
     log:
         f"{RESULTS}/logs/table_stability.log",
     params:
         runs=runs_of("stability"),
+    conda:
+        "../envs/sph.yaml"
     script:
         "../scripts/table_stability.py"
+
+
+rule table_convergence:
+    """Observed order and GCI per metric for each series of config['convergence']."""
+    input:
+        code=ANALYSIS_CODE,
+        metrics=lambda wc: sorted({f"{RESULTS}/metrics/wave_{r}.json"
+                                   for runs in config.get("convergence", {}).values()
+                                   for r in runs}),
+    output:
+        csv=report(f"{RESULTS}/tables/convergence.csv", category="tables"),
+        md=f"{RESULTS}/tables/convergence.md",
+        png=report(f"{RESULTS}/figures/error_vs_dp.png", category="figures"),
+    log:
+        f"{RESULTS}/logs/table_convergence.log",
+    params:
+        series=config.get("convergence", {}),
+    script:
+        "../scripts/table_convergence.py"
+
+
+rule figure_speed_error:
+    """Speed against error over every wave and current run."""
+    input:
+        metrics=expand("{res}/metrics/wave_{s}.json", res=RESULTS, s=runs_of("wave"))
+        + expand("{res}/metrics/current_{s}.json", res=RESULTS, s=runs_of("current")),
+    output:
+        csv=report(f"{RESULTS}/tables/speed_error.csv", category="tables"),
+        png=report(f"{RESULTS}/figures/speed_vs_error.png", category="figures"),
+    log:
+        f"{RESULTS}/logs/figure_speed_error.log",
+    script:
+        "../scripts/figure_speed_error.py"
+
+
+rule table_sweep:
+    """theta x D sweep (runs labelled sweep_current_* and sweep_following_*): table and maps."""
+    input:
+        metrics=expand("{res}/metrics/current_{s}.json", res=RESULTS,
+                       s=[r for r in runs_of("current") if r.startswith("sweep_")])
+        + expand("{res}/metrics/wave_{s}.json", res=RESULTS,
+                 s=[r for r in runs_of("wave") if r.startswith("sweep_")]),
+    output:
+        csv=report(f"{RESULTS}/tables/sweep.csv", category="tables"),
+        md=f"{RESULTS}/tables/sweep.md",
+        png=report(f"{RESULTS}/figures/sweep_theta_D.png", category="figures"),
+    log:
+        f"{RESULTS}/logs/table_sweep.log",
+    script:
+        "../scripts/table_sweep.py"

@@ -13,7 +13,9 @@ U = scene_current(cfg, snakemake.params.U)  # noqa: F821
 H = target_height(cfg, U)
 m = wave_metrics(ds, H, pc["T"], cfg["fluid"]["depth"], U)
 s = json.loads(open(snakemake.input.summary).read())  # noqa: F821
+cur = (cfg.get("parts") or {}).get("current") or {}
 m.update({"run": snakemake.wildcards.scene, "U_m_s": U, "dp_m": s["dp_m"],  # noqa: F821
+          "theta_deg": cur.get("theta_deg"), "D_m": cur.get("D"),
           "H_over_dp": H / s["dp_m"], "particles": s["particles"],
           "wall_s": s["wall_seconds"], "particle_steps_per_s": s["particle_steps_per_s"],
           "wall_s_per_simulated_s": s["wall_seconds"] / s["simulated_time_s"]})

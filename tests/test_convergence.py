@@ -1,0 +1,26 @@
+"""Observed order and GCI (Celik et al. 2008) on series with a known order."""
+import math
+
+import pytest
+
+from sph.analysis.convergence import observed_order
+
+
+@pytest.mark.parametrize("order", [1.0, 2.0, 1.5])
+def test_recovers_the_order_with_unequal_ratios(order):
+    h = [0.02, 0.01, 0.0075]          # the workflow's series: r = 2 and 4/3
+    exact = 0.0234
+    phi = [exact * (1 - 3.0 * x ** order) for x in h]
+    r = observed_order(h, phi)
+    assert r["p"] == pytest.approx(order, rel=1e-6)
+    assert r["phi_ext"] == pytest.approx(exact, rel=1e-9)
+    assert r["kind"] == "monotone"
+    # the GCI of the finest bounds its true relative error (factor of safety 1.25)
+    true = abs(phi[2] - exact) / abs(phi[2])
+    assert true < r["gci_fine"] < 1.3 * true
+
+
+def test_oscillatory_and_diverging_series_are_flagged():
+    assert observed_order([0.02, 0.01, 0.005], [1.0, 1.1, 1.05])["kind"] == "oscillatory"
+    assert observed_order([0.02, 0.01, 0.005], [1.0, 1.01, 1.05])["kind"] == "diverging"
+    assert math.isnan(observed_order([0.02, 0.01, 0.005], [1.0, 1.0, 1.1])["p"])

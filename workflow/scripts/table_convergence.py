@@ -1,0 +1,46 @@
+"""Convergence table (observed order, GCI; Celik et al. 2008) and error against dp."""
+import json
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import pandas as pd  # noqa: E402
+
+sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
+from sph.analysis.convergence import observed_order  # noqa: E402
+
+METRICS = [("H_gauge_m", "wave height at 3L [m]"), ("L_phases_m", "wavelength from phases [m]"),
+           ("Kr", "reflection coefficient"), ("u_crest_nrmse", "crest-velocity NRMSE"),
+           ("u_trough_nrmse", "trough-velocity NRMSE")]
+ERRORS = [("H_rel_error", "|H/H_target − 1|"), ("L_rel_error", "|L/L_Fenton − 1|"),
+          ("u_crest_nrmse", "crest u NRMSE vs Fenton"), ("u_trough_nrmse", "trough u NRMSE")]
+series = snakemake.params.series  # noqa: F821
+m = {json.load(open(f))["run"]: json.load(open(f)) for f in snakemake.input.metrics}  # noqa: F821
+rows = []
+fig, axs = plt.subplots(1, len(series), figsize=(5.5 * len(series), 4.2), squeeze=False)
+for ax, (name, runs) in zip(axs[0], series.items()):
+    ms = [m[r] for r in runs]
+    h = [x["dp_m"] for x in ms]
+    for key, label in METRICS:
+        r = observed_order(h, [x[key] for x in ms])
+        rows.append({"series": name, "metric": key, "description": label, **r})
+    for key, label in ERRORS:
+        pts = sorted((x["dp_m"], abs(x[key])) for x in ms)
+        ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=label)
+    ax.set_xlabel("dp [m]")
+    ax.set_ylabel("error (SPH against theory / target)")
+    ax.set_title(f"{name}: error against resolution")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7)
+fig.tight_layout()
+fig.savefig(snakemake.output.png, dpi=130)  # noqa: F821
+df = pd.DataFrame(rows)
+df.to_csv(snakemake.output.csv, index=False)  # noqa: F821
+with open(snakemake.output.md, "w") as fh:  # noqa: F821
+    fh.write("Resolution convergence: observed order p and GCI of the finest run "
+             "(Celik et al. 2008)\n\n")
+    fh.write(df[["series", "metric", "h_fine", "h_medium", "h_coarse", "phi_fine",
+                 "phi_medium", "phi_coarse", "p", "phi_ext", "gci_fine", "kind"]]
+             .to_markdown(index=False, floatfmt=".4g"))
