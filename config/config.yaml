@@ -13,6 +13,8 @@ scenes:
   wave_alone_dp002: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.02, t_end: 20.0}
   wave_following_current_dp002: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.02,
     t_end: 20.0}
+  wave_opposing_current_dp002: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.02,
+    t_end: 20.0}
   wave_alone_dp0075: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.0075, t_end: 20.0}
   wave_following_current_dp0075: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.0075,
     t_end: 20.0}

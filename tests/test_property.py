@@ -19,22 +19,33 @@ def maybe(strategy):
 
 
 @st.composite
-def scenes(draw):
+def scenes(draw, with_bad=True):
+    def mostly(_, valid, invalid):
+        """``valid`` most of the time; ``invalid`` one time in eight (if ``with_bad``)."""
+        bad = with_bad and draw(st.sampled_from([False] * 7 + [True]))
+        return draw(invalid) if bad else draw(valid)
+
+    L = draw(st.floats(0.3, 1.6))
     raw = {
-        "resolution": {"dp": draw(st.floats(-0.02, 0.12))},
-        "tank": {"length": draw(st.floats(0.3, 1.6)), "height": draw(st.floats(0.1, 0.8))},
-        "fluid": {"depth": draw(st.floats(-0.1, 0.5))},
-        "physics": {"cfl": draw(st.floats(-0.1, 0.5)), "alpha": draw(st.floats(-0.05, 0.3)),
-                    "h_over_dp": draw(st.floats(0.8, 3.5)),
-                    "kappa": draw(st.floats(3.0, 45.0))},
+        "resolution": {"dp": mostly(draw, st.floats(0.02, 0.06),
+                                    st.floats(-0.02, 0.0) | st.floats(0.1, 0.3))},
+        "tank": {"length": L},
+        "fluid": {"depth": mostly(draw, st.floats(0.25, 0.4), st.floats(-0.1, 0.05))},
+        "physics": {"cfl": mostly(draw, st.floats(0.05, 0.3), st.floats(0.31, 0.6)),
+                    "alpha": mostly(draw, st.floats(0.0, 0.3), st.floats(-0.05, -0.001)),
+                    "h_over_dp": mostly(draw, st.floats(1.2, 2.5), st.floats(0.8, 1.19)),
+                    "kappa": mostly(draw, st.floats(5.0, 40.0), st.floats(1.0, 4.9))},
         "run": {"t_end": 1.0, "probe_every": 0.01},
-        "probes": {"gauges": [{"id": "g", "x": draw(st.floats(-0.2, 1.8))}],
+        "probes": {"gauges": [{"id": "g", "x": mostly(draw, st.floats(0.0, L),
+                                                      st.floats(L + 0.01, L + 1.0))}],
                    "points": [{"id": "p", "x": 0.2, "z": 0.05}]},
     }
+    raw["tank"]["height"] = max(0.05, raw["fluid"]["depth"]
+                                + draw(st.floats(-0.05 if with_bad else 0.0, 0.4)))
     if draw(st.booleans()):
         raw["parts"] = {"piston": {"H": draw(st.floats(0.001, 0.3)),
                                    "T": draw(st.floats(0.1, 3.0))}}
-    if draw(st.integers(0, 9)) == 0:
+    if with_bad and draw(st.sampled_from([False] * 9 + [True])):
         raw["physics"][draw(st.sampled_from(["kapa", "aplha", "cfl_max"]))] = 1.0
     return raw
 
@@ -58,3 +69,19 @@ def test_random_scene_is_refused_by_key_or_runs_finite(raw):
         steps += 1
     assert np.all(np.isfinite(sim.S)), "NaN after a few steps"
     assert math.isfinite(sim.dt) and sim.dt > 0
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(scenes(with_bad=False))
+def test_in_range_scene_runs_unless_its_wave_is_refused(raw):
+    """Every key in its range: the run goes, unless the wave itself is refused (breaking,
+    blocked, or under one particle spacing high), which names parts.piston."""
+    try:
+        sim = Simulation(validate(raw))
+    except ConfigError as e:
+        assert "parts.piston" in str(e), str(e)
+        return
+    for _ in range(5):
+        sim.sort()
+        sim.integrate(sim.advance())
+    assert np.all(np.isfinite(sim.S))
