@@ -33,7 +33,7 @@ def runs_of(kind):
 
 
 def all_targets():
-    out = [f"{RESULTS}/tables/runs.csv"]
+    out = [f"{RESULTS}/tables/runs.csv", f"{RESULTS}/tables/refusals.csv"]
     if runs_of("still_water"):
         out.append(f"{RESULTS}/tables/still_water.csv")
     if "dam_break" in runs_of("dam_break"):

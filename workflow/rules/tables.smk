@@ -123,3 +123,18 @@ rule table_sweep:
         f"{RESULTS}/logs/table_sweep.log",
     script:
         "../scripts/table_sweep.py"
+
+
+rule table_refusals:
+    """Every refusal before a run, with the message it gives (no simulation)."""
+    input:
+        code=ANALYSIS_CODE,
+    output:
+        csv=report(f"{RESULTS}/tables/refusals.csv", category="tables"),
+        md=f"{RESULTS}/tables/refusals.md",
+    log:
+        f"{RESULTS}/logs/table_refusals.log",
+    params:
+        sph_hash=SPH_HASH,
+    script:
+        "../scripts/refusals.py"
