@@ -175,6 +175,9 @@ def wave_metrics(ds, H, T, d, U=0.0, gauge="g_3L",
         "u_crest_max_abs_error": float(np.nanmax(np.abs(crest - uc))),
         "u_trough_max_abs_error": float(np.nanmax(np.abs(trough - ut))),
         "window_s": f"{g['t0']:.2f}-{g['t1']:.2f}", "mean_level_m": g["mean"],
+        "z_m": z.tolist(), "u_crest_m_s": crest.tolist(), "u_trough_m_s": trough.tolist(),
+        "u_mean_m_s": mean.tolist(), "u_crest_fenton_m_s": uc.tolist(),
+        "u_trough_fenton_m_s": ut.tolist(),
     }
 
 

@@ -6,6 +6,7 @@ import xarray as xr
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 from sph.analysis.current import current_metrics  # noqa: E402
+from sph.analysis.measured import load_measured, nrmse_against  # noqa: E402
 
 ds = xr.open_dataset(snakemake.input.probes)  # noqa: F821
 cfg = json.loads(ds.attrs["scene_config_json"])
@@ -17,5 +18,9 @@ m.update({"run": snakemake.wildcards.scene, "U_m_s": c["U"], "theta_deg": c["the
           "particles": s["particles"], "wall_s": s["wall_seconds"],
           "particle_steps_per_s": s["particle_steps_per_s"],
           "wall_s_per_simulated_s": s["wall_seconds"] / s["simulated_time_s"]})
+meas = load_measured(cfg["name"])
+m["u_mean_nrmse_measured"] = (float("nan") if meas is None else
+                              nrmse_against(m["z_m"], m["u_m_s"], meas["z_m"],
+                                            meas["u_mean_m_s"], abs(c["U"])))
 with open(snakemake.output.json, "w") as fh:  # noqa: F821
     json.dump(m, fh, indent=1)

@@ -4,6 +4,7 @@ import sys
 import xarray as xr
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
+from sph.analysis.measured import load_measured, nrmse_against  # noqa: E402
 from sph.analysis.waves import scene_current, target_height, wave_metrics  # noqa: E402
 
 ds = xr.open_dataset(snakemake.input.probes)  # noqa: F821
@@ -19,5 +20,11 @@ m.update({"run": snakemake.wildcards.scene, "U_m_s": U, "dp_m": s["dp_m"],  # no
           "H_over_dp": H / s["dp_m"], "particles": s["particles"],
           "wall_s": s["wall_seconds"], "particle_steps_per_s": s["particle_steps_per_s"],
           "wall_s_per_simulated_s": s["wall_seconds"] / s["simulated_time_s"]})
+meas = load_measured(cfg["name"])
+scale = max(m["u_crest_fenton_m_s"]) - min(m["u_trough_fenton_m_s"])
+for key in ("u_crest", "u_trough"):
+    m[f"{key}_nrmse_measured"] = (float("nan") if meas is None else
+                                  nrmse_against(m["z_m"], m[f"{key}_m_s"], meas["z_m"],
+                                                meas[f"{key}_m_s"], scale))
 with open(snakemake.output.json, "w") as fh:  # noqa: F821
     json.dump({k: float(v) if hasattr(v, "dtype") else v for k, v in m.items()}, fh, indent=1)

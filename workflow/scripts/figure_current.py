@@ -12,6 +12,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import xarray as xr  # noqa: E402
 
 from sph.analysis.current import default_window, profile_ids  # noqa: E402
+from sph.analysis.measured import load_measured  # noqa: E402
 
 
 def label(run, ds):
@@ -36,8 +37,12 @@ def main(runs, probes, out_profile, out_startup):
     if U is not None:
         axs[0].axvline(U, color="k", ls="--", label=f"target U = {U:+.2f} m/s (Umeyama condition)")
     axs[1].axvline(0.0, color="k", ls="--", label="target w = 0")
-    measured = sorted(Path("data/umeyama2011/measured").glob("*current*.csv"))
-    axs[0].set_title("Mean u at x = 3L" + ("" if measured else
+    meas = load_measured("current_alone")
+    if meas is not None and meas["u_mean_m_s"].notna().any():
+        axs[0].plot(meas["u_mean_m_s"], meas["z_m"], "ks", mfc="none", ms=7,
+                    label=f"measured: Umeyama (2011), user-supplied "
+                          f"({Path(meas.attrs['source']).name})")
+    axs[0].set_title("Mean u at x = 3L" + ("" if meas is not None else
                                            " (no Umeyama measurements supplied)"))
     axs[1].set_title("Mean w at x = 3L")
     axs[0].set_xlabel("u [m/s]")

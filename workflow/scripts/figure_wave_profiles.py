@@ -14,6 +14,7 @@ import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
 from sph import theory  # noqa: E402
+from sph.analysis.measured import load_measured  # noqa: E402
 from sph.analysis.waves import (gauge_harmonics, phase_profile, scene_current,  # noqa: E402
                                 target_height,
                                 velocity_stats)
@@ -65,8 +66,15 @@ def main(probes, out_png, U=None, gauge="g_3L"):
     ax.plot(sc, z, "r--", label="theory: Stokes 2 crest")
     ax.plot(stt, z, "b--", label="theory: Stokes 2 trough")
     ax.axvline(U, color="g", lw=0.8, label=f"current U = {U:+.2f} m/s (target)")
-    measured = sorted(Path("data/umeyama2011/measured").glob("*.csv"))
-    ax.set_title("Velocity at x = 3L" + ("" if measured else
+    meas = load_measured(cfg["name"])
+    if meas is not None:
+        src = Path(meas.attrs["source"]).name
+        for col, mk, what in (("u_crest_m_s", "rs", "crest"), ("u_trough_m_s", "bs", "trough"),
+                              ("u_mean_m_s", "gs", "mean")):
+            if meas[col].notna().any():
+                ax.plot(meas[col], meas["z_m"], mk, mfc="none", ms=7,
+                        label=f"measured: Umeyama (2011) {what}, user-supplied ({src})")
+    ax.set_title("Velocity at x = 3L" + ("" if meas is not None else
                                          "  (no Umeyama measurements supplied)"))
     ax.set_xlabel("u [m/s]")
     ax.set_ylabel("z above bed [m]")
