@@ -168,3 +168,5 @@ scenes:
 convergence:
   wave_alone: [wave_alone_dp002, wave_alone, wave_alone_dp0075]
   wave_following_current: [wave_following_current_dp002, wave_following_current, wave_following_current_dp0075]
+effective_region:
+  H_tol: 0.10

@@ -78,3 +78,5 @@ scenes:
     set: [parts.current.theta_deg=30, parts.current.D=0.2, parts.current.x_downstream=4.6]
 convergence:
   steep_wave: [conv_steep_dp002, conv_steep_dp003, conv_steep_dp004]
+effective_region:
+  H_tol: 0.25

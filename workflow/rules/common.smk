@@ -48,6 +48,8 @@ def all_targets():
         out.append(f"{RESULTS}/tables/sweep.csv")
     if config.get("convergence"):
         out.append(f"{RESULTS}/tables/convergence.csv")
+    if runs_of("wave"):
+        out.append(f"{RESULTS}/tables/effective_region.csv")
     if runs_of("wave") or runs_of("current"):
         out.append(f"{RESULTS}/tables/speed_error.csv")
     if runs_of("stability"):

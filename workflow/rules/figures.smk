@@ -63,3 +63,21 @@ rule figure_current:
         "../envs/sph.yaml"
     script:
         "../scripts/figure_current.py"
+
+
+rule effective_region:
+    """Wave height along the tank and the effective region of every wave run."""
+    input:
+        code=ANALYSIS_CODE,
+        probes=expand("{res}/runs/{scene}/probes.nc", res=RESULTS, scene=runs_of("wave")),
+    output:
+        png=report(f"{RESULTS}/figures/wave_height_along_tank.png", category="figures"),
+        csv=report(f"{RESULTS}/tables/effective_region.csv", category="tables"),
+        md=f"{RESULTS}/tables/effective_region.md",
+    log:
+        f"{RESULTS}/logs/effective_region.log",
+    params:
+        runs=runs_of("wave"),
+        tol=config.get("effective_region", {}).get("H_tol", 0.10),
+    script:
+        "../scripts/effective_region.py"
