@@ -55,10 +55,10 @@ scenes:
     analysis: stability
     dp: 0.0073
     t_end: 0.3
-  conv_steep_dp002:
+  conv_steep_dp0025:
     scene: config/scenes/hard/steep_wave.yaml
     analysis: wave
-    dp: 0.02
+    dp: 0.025
     t_end: 12.0
   conv_steep_dp003:
     scene: config/scenes/hard/steep_wave.yaml
@@ -77,6 +77,6 @@ scenes:
     t_end: 3.0
     set: [parts.current.theta_deg=30, parts.current.D=0.2, parts.current.x_downstream=4.6]
 convergence:
-  steep_wave: [conv_steep_dp002, conv_steep_dp003, conv_steep_dp004]
+  steep_wave: [conv_steep_dp0025, conv_steep_dp003, conv_steep_dp004]
 effective_region:
   H_tol: 0.25
