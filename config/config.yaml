@@ -6,15 +6,16 @@ scenes:
   still_water: {scene: config/scenes/still_water.yaml, analysis: still_water, dp: 0.01, t_end: 10.0}
   dam_break: {scene: config/scenes/dam_break.yaml, analysis: dam_break, dp: 0.00365, t_end: 1.0, snapshot_every: 0.05}
   wave_alone: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, t_end: 20.0}
-  current_alone: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.01, t_end: 20.0}
+  current_alone: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.01, t_end: 20.0, snapshot_every: 2.0}
   wave_following_current: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.01,
-    t_end: 20.0}
-  wave_opposing_current: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.01, t_end: 20.0}
+    t_end: 20.0, snapshot_every: 2.5}
+  wave_opposing_current: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.01, t_end: 20.0,
+    snapshot_every: 2.5}
   wave_alone_dp002: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.02, t_end: 20.0}
   wave_following_current_dp002: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.02,
-    t_end: 20.0}
+    t_end: 20.0, snapshot_every: 2.5}
   wave_opposing_current_dp002: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.02,
-    t_end: 20.0}
+    t_end: 20.0, snapshot_every: 2.5}
   wave_alone_dp0075: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.0075, t_end: 20.0}
   wave_following_current_dp0075: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.0075,
     t_end: 20.0}
@@ -24,8 +25,11 @@ scenes:
     dp: 0.02
     t_end: 20.0
     set: [parts.current.rigid_lid=false]
-  current_alone_lid_dp002: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.02, t_end: 20.0}
-  current_alone_60s: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.02, t_end: 60.0}
+    snapshot_every: 1.0
+  current_alone_lid_dp002: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.02, t_end: 20.0,
+    snapshot_every: 1.0}
+  current_alone_60s: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.02, t_end: 60.0,
+    snapshot_every: 5.0}
   sweep_current_th30_D10:
     scene: config/scenes/current_alone.yaml
     analysis: current
@@ -168,5 +172,4 @@ scenes:
 convergence:
   wave_alone: [wave_alone_dp002, wave_alone, wave_alone_dp0075]
   wave_following_current: [wave_following_current_dp002, wave_following_current, wave_following_current_dp0075]
-effective_region:
-  H_tol: 0.10
+effective_region: {H_tol: 0.1}

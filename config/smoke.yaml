@@ -35,6 +35,7 @@ scenes:
     analysis: current
     dp: 0.02
     t_end: 4.0
+    snapshot_every: 1.0
   current_alone_nolid:
     scene: config/scenes/current_alone.yaml
     analysis: current

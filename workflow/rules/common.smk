@@ -50,6 +50,9 @@ def all_targets():
         out.append(f"{RESULTS}/tables/convergence.csv")
     if runs_of("wave"):
         out.append(f"{RESULTS}/tables/effective_region.csv")
+    out += expand("{res}/figures/snapshots_{run}.png", res=RESULTS,
+                  run=[r for r, v in config["scenes"].items() if "snapshot_every" in v
+                       and v["analysis"] in ("wave", "current")])
     if runs_of("wave") or runs_of("current"):
         out.append(f"{RESULTS}/tables/speed_error.csv")
     if runs_of("stability"):

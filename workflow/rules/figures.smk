@@ -81,3 +81,21 @@ rule effective_region:
         tol=config.get("effective_region", {}).get("H_tol", 0.10),
     script:
         "../scripts/effective_region.py"
+
+
+rule figure_snapshots:
+    """Particle snapshots coloured by u; particle counts over the current openings."""
+    input:
+        probes=f"{RESULTS}/runs/{{scene}}/probes.nc",
+        summary=f"{RESULTS}/runs/{{scene}}/summary.json",
+    output:
+        png=report(f"{RESULTS}/figures/snapshots_{{scene}}.png", category="figures"),
+        csv=f"{RESULTS}/tables/openings_{{scene}}.csv",
+    log:
+        f"{RESULTS}/logs/figure_snapshots_{{scene}}.log",
+    params:
+        # written by simulate when the run asks for snapshots (not a declared output, since
+        # most runs have none)
+        particles=lambda wc: f"{RESULTS}/runs/{wc.scene}/particles.nc",
+    script:
+        "../scripts/figure_snapshots.py"
