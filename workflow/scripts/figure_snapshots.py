@@ -24,14 +24,14 @@ def main(particles, probes, out_png, out_csv, run):
     for ax, i in zip(axs[:, 0], picks):
         s = ds.isel(time=i)
         k = s["kind"].values
-        moving = k != 1
+        moving = np.isin(k, (0, 3, 4))  # fluid and buffers; walls and paddle grey
         sc = ax.scatter(s["x"].values[moving], s["z"].values[moving], c=s["u"].values[moving],
                         s=0.3 if dp < 0.015 else 1.0, cmap="RdBu_r", vmin=-0.25, vmax=0.25,
                         rasterized=True)
         ax.scatter(s["x"].values[~moving], s["z"].values[~moving], s=0.2, c="0.6",
                    rasterized=True)
         ax.set_aspect("equal")
-        ax.set_title(f"{run}: SPH particles at t = {t[i]:.1f} s (walls grey)", fontsize=8)
+        ax.set_title(f"{run}: SPH particles at t = {t[i]:.1f} s (walls and paddle grey)", fontsize=8)
         ax.set_ylabel("z [m]")
         fig.colorbar(sc, ax=ax, label="u [m/s]", fraction=0.02)
     axs[-1, 0].set_xlabel("x [m]")
