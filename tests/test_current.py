@@ -118,3 +118,17 @@ def test_depth_mean_velocity_at_3L(current_run):
     assert u.mean() == pytest.approx(0.08, rel=0.15), u
     w = late["w"].sel(probe=ids).mean("time").values
     assert np.max(np.abs(w)) < 0.2 * 0.08, w
+
+
+def test_opposing_layout_drives_the_current_upstream(tmp_path):
+    out = tmp_path / "opposing"
+    rc = main(["run", SCENE, "--out", str(out), "--dp", "0.02", "--t-end", "3",
+               "--threads", "2", "--set", "parts.current.U=-0.08"])
+    assert rc == 0
+    ds = xr.open_dataset(out / "probes.nc")
+    late = ds.sel(time=slice(2.0, None))
+    ids = [str(p) for p in ds["probe"].values if str(p).startswith("u_z")]
+    assert late["u"].sel(probe=ids).mean().item() == pytest.approx(-0.08, rel=0.2)
+    moving = ds["current_n_fluid"] + ds["current_n_inlet"] + ds["current_n_outlet"]
+    assert float(moving.max()) == float(moving.min())
+    assert ds["current_recycled"].values[-1] > 0
