@@ -5,7 +5,6 @@ results: results
 threads: 2
 scenes:
   wave_alone: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, t_end: 20.0}
-  current_alone: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.01, t_end: 20.0, snapshot_every: 2.0}
   current_alone_nolid:
     scene: config/scenes/current_alone.yaml
     analysis: current
@@ -38,6 +37,4 @@ scenes:
     dp: 0.02
     t_end: 30.0
     set: [parts.piston.absorption=off]
-  current_alone_60s: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.02, t_end: 60.0,
-    snapshot_every: 5.0}
 effective_region: {H_tol: 0.1}
