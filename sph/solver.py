@@ -95,6 +95,8 @@ class Simulation:
         self.n_start = self.count_kinds()
         self.wall_seconds = 0.0
         self.run_id = uuid.uuid4().hex  # shared by every output file of this run
+        # below this the run has blown up (a 60 s current run fell to 8e-8 s from 4.5e-4 s)
+        self.dt_floor = 1e-3 * k.cfl * k.h / k.c0
         # wall seconds by stage (run --profile prints them; summary.json keeps them)
         self.timing = dict.fromkeys(TIMED_STAGES, 0.0)
         # fluid beyond the innermost wall layer's centre has gone through a wall
@@ -189,6 +191,12 @@ class Simulation:
         for p in self.parts:
             p.add_forces(self, self.t)
         dt = self.time_step()
+        if not dt >= self.dt_floor:
+            raise SimulationError(
+                f"the time step collapsed to {dt:.3g} s at t = {self.t:.6g} s (step "
+                f"{self.step}), under 1e-3 of the acoustic step CFL h / c0 = "
+                f"{1e3 * self.dt_floor:.3g} s: a particle is being fired out; nothing is "
+                f"written")
         c3 = _time.perf_counter()
         if self.integrator == "kdk":
             kdk_step(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], self.kind, self.ax,

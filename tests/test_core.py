@@ -68,3 +68,16 @@ def test_tait_equation_of_state():
     np.testing.assert_allclose(cs, c0 * (rho / rho0) ** 3, rtol=1e-12)
     # linearised: dp/drho = c0^2 at rho0
     assert (p[1] - p[0]) / 1.0 == pytest.approx(c0 ** 2, rel=0.01)
+
+
+def test_collapsing_time_step_stops_the_run():
+    from sph.config import load_scene
+    from sph.solver import Simulation, SimulationError
+    sim = Simulation(load_scene("config/scenes/still_water.yaml", **{"resolution.dp": 0.05}))
+    sim.sort()
+    sim.advance()
+    sim.integrate(True)
+    sim.dt_floor = 1.0  # any real step is now "collapsed"
+    sim.sort()
+    with pytest.raises(SimulationError, match="time step collapsed"):
+        sim.integrate(sim.advance())
