@@ -62,6 +62,13 @@ SCHEMA = Dict({
 
 
 @njit(cache=True)
+def _hydrostatic_rho(z, depth, rho0, g, B):
+    """Inverse Tait EOS of p = rho0 g (depth - z): the jitted twin of
+    ``scene.hydrostatic_density`` (without its clip at p >= 0; buffers lie under water)."""
+    return rho0 * (1.0 + rho0 * g * (depth - z) / B) ** (1.0 / 7.0)
+
+
+@njit(cache=True)
 def _impose(x, z, u, w, rho, uh, wh, rhoh, kind, k_in, k_out, ui, wi, uo, wo, dt, depth,
             rho0, g, B):
     """Move buffer particles with their imposed velocity; hydrostatic density."""
@@ -78,8 +85,7 @@ def _impose(x, z, u, w, rho, uh, wh, rhoh, kind, k_in, k_out, ui, wi, uo, wo, dt
             w[i] = ww
             uh[i] = uu
             wh[i] = ww
-            pr = rho0 * g * (depth - z[i])
-            r = rho0 * (1.0 + pr / B) ** (1.0 / 7.0)
+            r = _hydrostatic_rho(z[i], depth, rho0, g, B)
             rho[i] = r
             rhoh[i] = r
 
@@ -112,8 +118,7 @@ def _transitions(x, z, u, w, rho, uh, wh, rhoh, kind, k_fluid, k_in, k_out,
                 n_i += 1
             else:
                 continue
-            pr = rho0 * g * (depth - z[i])
-            r = rho0 * (1.0 + pr / B) ** (1.0 / 7.0)
+            r = _hydrostatic_rho(z[i], depth, rho0, g, B)
             rho[i] = r
             rhoh[i] = r
     return n_f, n_o, n_r, n_i
