@@ -34,7 +34,7 @@ from .core.rates import compute_rates, equation_of_state, shepard_filter, step_b
 from .parts import build_parts
 from .scene import Particles, build_fluid, build_tank, constants, domain_box
 
-ROWS = ("x", "z", "u", "w", "rho", "up", "wp", "rhop")
+ROWS = ("x", "z", "u", "w", "rho", "up", "wp", "rhop", "xsu", "xsw")
 TIMED_STAGES = ("neighbour_search", "density_filter_and_eos", "probes", "snapshots", "parts",
                 "forces", "time_step_and_sponge", "integration", "checkpoints")
 
@@ -85,6 +85,7 @@ class Simulation:
         self.gx, self.gz = 0.0, -ph["g"]
         self.shepard_every = ph["shepard_every"]
         self.delta = ph["delta"]
+        self.xsph_continuity = bool(ph["xsph_continuity"])
         self.alpha_wall = ph["alpha"] * ph["wall_viscosity"]
         self.integrator = ph["integrator"]
         self.sync_every = ph["shepard_every"] or ph["sync_every"]
@@ -103,10 +104,12 @@ class Simulation:
         # fluid beyond the innermost wall layer's centre has gone through a wall
         self.tank_box = (-0.5 * k.dp if left_wall else x_left,
                          cfg["tank"]["length"] + 0.5 * k.dp, -0.5 * k.dp)
-        # wall reflection (core/integrator.py): fixed-wall planes and the bed's openings
+        # wall reflection (core/integrator.py) about the walls' faces x = 0, x = length and
+        # z = 0 (the innermost layer lies dp/2 behind them), except over the bed's openings.
+        # About the innermost layer's plane instead, fluid settled into the half-spacing
+        # behind the face: 41 particles in 30 s of the current at dp = 0.02 m, 2.3 mm of level
         self.reflect = bool(ph["wall_reflection"])
-        self.reflect_box = (self.tank_box[0] if left_wall else -math.inf, self.tank_box[1],
-                            self.tank_box[2])
+        self.reflect_box = (0.0 if left_wall else -math.inf, cfg["tank"]["length"], 0.0)
         holes = [h for p in self.parts for h in p.bed_holes]
         self.bed_holes = np.array(holes, float).reshape(-1, 2)
         self.n_reflected = 0
@@ -160,7 +163,8 @@ class Simulation:
         g, k, S = self.grid, self.k, self.S
         compute_rates(S[0], S[1], S[2], S[3], S[4], self.pr, self.cs, self.irho, self.hq,
                       self.kind, self.cell, g.cell_start, g.nx, g.nz, k.h, k.mass, k.alpha,
-                      self.alpha_wall, k.eps, self.alpha_d, self.delta, k.c0, self.ax,
+                      self.alpha_wall, k.eps, self.alpha_d, self.delta, k.c0, S[8], S[9],
+                      self.ax,
                       self.az, self.drho, self.xu, self.xw, self.mu)
 
     def time_step(self):
@@ -215,6 +219,9 @@ class Simulation:
             verlet_step(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], self.kind, self.ax,
                         self.az, self.drho, self.xu, self.xw, dt, euler or self.step == 0,
                         self.gx, self.gz, k.rho0, self.paddle_u, self.paddle_w)
+        if self.xsph_continuity:
+            S[8][:] = self.xu  # the XSPH velocity of this drift, for the next continuity
+            S[9][:] = self.xw
         if self.reflect:
             self.n_reflected += reflect_at_walls(S[0], S[1], S[2], S[3], S[5], S[6], self.kind,
                                                  *self.reflect_box, self.bed_holes)

@@ -107,3 +107,52 @@ def test_wall_reflection_mirrors_crossings_and_leaves_openings_alone():
     # inside the opening: untouched (the current generator takes it over)
     assert z[3] == -0.009 and w[3] == -0.6
     assert x[4] == -0.02 and x[5] == 1.0 and w[5] == -0.2
+
+
+@pytest.mark.parametrize("consistent", [True, False])
+def test_continuity_follows_the_particles_xsph_drift(consistent):
+    """With physics.xsph_continuity the density rate is the time derivative of the kernel sum
+    sum_j m W_ij along the drift the integrator makes (u + XSPH): checked against a central
+    difference of that sum, for a random velocity field (delta = 0). Continuity with u alone
+    (the slides' form) misses the XSPH part of the drift and fails the same check."""
+    from scipy.spatial import cKDTree
+    from sph.config import load_scene
+    from sph.solver import Simulation
+    cfg = load_scene("config/scenes/still_water.yaml", **{
+        "resolution.dp": 0.05, "physics.delta": 0.0,
+        "physics.xsph_continuity": consistent})
+    sim = Simulation(cfg)
+    rng = np.random.default_rng(3)
+    fl = sim.kind == 0
+    sim.S[2][fl] = rng.normal(0.0, 0.2, fl.sum())
+    sim.S[3][fl] = rng.normal(0.0, 0.2, fl.sum())
+    sim.sort()
+    sim.eos()
+    sim.rates()                      # the XSPH velocity of the "last drift"
+    xu, xw = sim.xu.copy(), sim.xw.copy()
+    if sim.xsph_continuity:          # what integrate() keeps for the next rates
+        sim.S[8][:] = xu
+        sim.S[9][:] = xw
+    sim.rates()
+    fl = sim.kind == 0
+    h, m = sim.k.h, sim.k.mass
+    vx = np.where(fl, sim.S[2] + xu, 0.0)  # the drift; walls are at rest
+    vz = np.where(fl, sim.S[3] + xw, 0.0)
+
+    def kernel_sum(tau):
+        pts = np.c_[sim.S[0] + tau * vx, sim.S[1] + tau * vz]
+        tree = cKDTree(pts)
+        out = np.zeros(len(pts))
+        for i in np.flatnonzero(fl):
+            j = tree.query_ball_point(pts[i], 2.0 * h)
+            r = np.hypot(*(pts[j] - pts[i]).T)
+            out[i] = m * sum(wendland_w(q, sim.alpha_d) for q in r / h)
+        return out
+
+    tau = 1e-5
+    fd = (kernel_sum(tau) - kernel_sum(-tau)) / (2 * tau)
+    err = np.abs(sim.drho[fl] - fd[fl]).max() / np.abs(fd[fl]).max()
+    if consistent:
+        assert err < 1e-5
+    else:
+        assert err > 0.1

@@ -1,6 +1,7 @@
 """WCSPH rates of change: the slides' scheme (He et al. 2017), DESIGN section 3.1.
 
-Continuity   d rho_i/dt = sum_j m u_ij . grad_i W_ij
+Continuity   d rho_i/dt = sum_j m v_ij . grad_i W_ij,  v = u + XSPH velocity of the last
+             drift (physics.xsph_continuity; u alone when off, the slides' form)
 Momentum     d u_i/dt   = -sum_j m (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij + g
 Viscosity    Pi_ij = -alpha cbar_ij mu_ij / rhobar_ij  if u_ij . r_ij < 0,
              mu_ij = h u_ij . r_ij / (r_ij^2 + 0.01 h^2)          (Monaghan 1992)
@@ -53,7 +54,7 @@ def equation_of_state(rho, rho0, c0, gz, p, cs, pr, irho, hq):
 
 @njit_parallel
 def compute_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz,
-                  h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0,
+                  h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
                   ax, az, drho, xu, xw, mu_max):
     """One fused pair pass.
 
@@ -96,6 +97,11 @@ def compute_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx,
         ui = u[i]
         wi = w[i]
         if ki == _FLUID:
+            # continuity with the velocity the particles drift with, u + the XSPH velocity of
+            # the last drift (xsu, xsw; zero when physics.xsph_continuity is off): then
+            # d/dt sum_j m W_ij = sum_j m (dr_i/dt - dr_j/dt) . grad_i W_ij holds for rho too
+            uci = ui + xsu[i]
+            wci = wi + xsw[i]
             rhoi = rho[i]
             pri = pr[i]
             ci = cs[i]
@@ -121,7 +127,7 @@ def compute_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx,
                     du = ui - u[j]
                     dw = wi - w[j]
                     vr = du * dx + dw * dz
-                    sdr += vr * f
+                    sdr += ((uci - u[j] - xsu[j]) * dx + (wci - w[j] - xsw[j]) * dz) * f
                     mu = h * vr / (r2 + eta2)
                     pij = pri + pr[j]
                     kj = kind[j]
@@ -162,7 +168,7 @@ def compute_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx,
                     if r2 >= r2max:
                         continue
                     f = wendland_f(math.sqrt(r2) * inv_h, alpha_d, h)
-                    sdr += ((ui - u[j]) * dx + (wi - w[j]) * dz) * f
+                    sdr += ((ui - u[j] - xsu[j]) * dx + (wi - w[j] - xsw[j]) * dz) * f
             ax[i] = 0.0
             az[i] = 0.0
             drho[i] = mass * sdr
