@@ -105,8 +105,11 @@ def test_recycled_volume_matches_the_flux(current_run):
     vol = ds["current_recycled"].values * 0.02 ** 2
     rel = vol[-1] / (0.08 * 0.30 * (t[-1] - 0.5 * t0))
     assert 0.6 < rel < 1.1, rel
-    released = ds["current_released"].values * 0.02 ** 2
-    assert released[-1] / (0.08 * 0.30 * (t[-1] - 0.5 * t0)) == pytest.approx(1.0, abs=0.1)
+    # net release into the tank (a released particle pushed back into the inlet buffer rises
+    # again and is counted twice by current_released: gross 1.08 of the flux with u alone in
+    # the continuity, 1.13 with the XSPH drift, absorbed 1.007 in both)
+    net = (ds["current_released"].values - ds["current_returned"].values) * 0.02 ** 2
+    assert net[-1] / (0.08 * 0.30 * (t[-1] - 0.5 * t0)) == pytest.approx(1.0, abs=0.1)
 
 
 def test_depth_mean_velocity_at_3L(current_run):

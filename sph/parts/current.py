@@ -155,6 +155,8 @@ class Current(Part):
         "current_recycled": ("particles moved from the outlet to the inlet since t = 0", "1"),
         "current_released": ("inlet buffer particles turned fluid since t = 0", "1"),
         "current_absorbed": ("fluid particles turned outlet buffer since t = 0", "1"),
+        "current_returned": ("fluid particles pushed back into the inlet buffer since t = 0",
+                             "1"),
         "current_n_inlet": ("particles in the inlet buffer", "1"),
         "current_n_outlet": ("particles in the outlet buffer", "1"),
         "current_n_fluid": ("fluid particles", "1"),
@@ -326,6 +328,7 @@ class Current(Part):
         return {"current_zeta": self.zeta, "current_released": float(self.counts[0]),
                 "current_absorbed": float(self.counts[1]),
                 "current_recycled": float(self.counts[2]),
+                "current_returned": float(self.counts[3]),
                 "current_n_inlet": float(np.count_nonzero(kk == kinds.BUFFER_IN)),
                 "current_n_outlet": float(np.count_nonzero(kk == kinds.BUFFER_OUT)),
                 "current_n_fluid": float(np.count_nonzero(kk == kinds.FLUID))}
