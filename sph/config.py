@@ -177,10 +177,10 @@ SCHEMA = Dict({
         "eps": Num(0.5, 0.0, 1.0, doc="XSPH coefficient"),
         "xsph_continuity": Bool(False,
                                 doc="continuity with the velocity particles drift with (u + "
-                                    "XSPH), so that density follows particle spacing (the "
-                                    "current scenes: their sheared flow compacts otherwise); "
-                                    "false: u alone, the slides' form (waves: it damps "
-                                    "them less, README 'Continuity and XSPH')"),
+                                    "XSPH), so that density follows particle spacing; "
+                                    "false: u alone, the slides' form (it damps waves less "
+                                    "and keeps the current's profile longer, README "
+                                    "'Continuity and XSPH')"),
         "rho0": Num(1000.0, 500.0, 2000.0, doc="reference density [kg/m^3]"),
         "g": Num(9.81, 0.0, 50.0, doc="gravity [m/s^2]"),
         "cfl": Num(0.2, 0.0, 0.3, lo_open=True,

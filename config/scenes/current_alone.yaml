@@ -19,10 +19,9 @@ physics:
   # current's profile at 3L shears to 0.049-0.099 m/s (README, "Currents")
   alpha: 0.003
   wall_viscosity: 0.0
-  # continuity with the XSPH drift velocity: with u alone the sheared current compacts (30 s,
-  # dp = 0.02 m: kernel-sum density +1.5 %, level at 3L -2.3 mm at 25-30 s; with it +0.5 %
-  # and +0.3 mm; README "Continuity and XSPH")
-  xsph_continuity: true
+  # physics.xsph_continuity stays off: it holds the level (30 s, dp = 0.02 m: eta at 3L
+  # +0.3 mm against -2.3 mm at 25-30 s) but the profile at 3L shears faster (NRMSE against
+  # U over 10-20 s 18 % against 4.9 %; README "Continuity and XSPH")
 
 tank:
   length: 7.5
