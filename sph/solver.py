@@ -104,12 +104,14 @@ class Simulation:
         # fluid beyond the innermost wall layer's centre has gone through a wall
         self.tank_box = (-0.5 * k.dp if left_wall else x_left,
                          cfg["tank"]["length"] + 0.5 * k.dp, -0.5 * k.dp)
-        # wall reflection (core/integrator.py) about the walls' faces x = 0, x = length and
-        # z = 0 (the innermost layer lies dp/2 behind them), except over the bed's openings.
-        # About the innermost layer's plane instead, fluid settled into the half-spacing
-        # behind the face: 41 particles in 30 s of the current at dp = 0.02 m, 2.3 mm of level
+        # wall reflection (core/integrator.py) about the innermost wall layer's plane, except
+        # over the bed's openings. About the walls' faces (dp/2 further in) instead, the
+        # current's bed layer was mirrored far more often (dp = 0.01 m, 20 s: 1.26 million
+        # crossings against 240 thousand) and the opposing waves lost height (dp = 0.02 m:
+        # H at 3L -29.3 % against -23.7 %), with the same level at 3L (-0.51 mm, 15-20 s)
         self.reflect = bool(ph["wall_reflection"])
-        self.reflect_box = (0.0 if left_wall else -math.inf, cfg["tank"]["length"], 0.0)
+        self.reflect_box = (self.tank_box[0] if left_wall else -math.inf, self.tank_box[1],
+                            self.tank_box[2])
         holes = [h for p in self.parts for h in p.bed_holes]
         self.bed_holes = np.array(holes, float).reshape(-1, 2)
         self.n_reflected = 0
