@@ -34,7 +34,7 @@ from .core.rates import compute_rates, equation_of_state, shepard_filter, step_b
 from .parts import build_parts
 from .scene import Particles, build_fluid, build_tank, constants, domain_box
 
-ROWS = ("x", "z", "u", "w", "rho", "up", "wp", "rhop", "xsu", "xsw")
+ROWS = ("x", "z", "u", "w", "rho", "up", "wp", "rhop")
 TIMED_STAGES = ("neighbour_search", "density_filter_and_eos", "probes", "snapshots", "parts",
                 "forces", "time_step_and_sponge", "integration", "checkpoints")
 
@@ -86,6 +86,10 @@ class Simulation:
         self.shepard_every = ph["shepard_every"]
         self.delta = ph["delta"]
         self.xsph_continuity = bool(ph["xsph_continuity"])
+        # the XSPH velocity of the last drift (rows u, w), kept in cell order by sort(); with
+        # the switch off one row of zeros serves for both
+        self.xs = np.zeros((2 if self.xsph_continuity else 1, n))
+        self._xs2 = np.empty_like(self.xs) if self.xsph_continuity else None
         self.alpha_wall = ph["alpha"] * ph["wall_viscosity"]
         self.integrator = ph["integrator"]
         self.sync_every = ph["shepard_every"] or ph["sync_every"]
@@ -150,6 +154,9 @@ class Simulation:
         counting_sort(self.cell, g.ncell, self.perm, g.cell_start, self._count)
         gather_rows(self.S, self.perm, self._S2)
         self.S, self._S2 = self._S2, self.S
+        if self._xs2 is not None:
+            gather_rows(self.xs, self.perm, self._xs2)
+            self.xs, self._xs2 = self._xs2, self.xs
         gather_int(self.kind, self.perm, self._kind2)
         self.kind, self._kind2 = self._kind2, self.kind
         gather_int(self.pid, self.perm, self._pid2)
@@ -165,7 +172,8 @@ class Simulation:
         g, k, S = self.grid, self.k, self.S
         compute_rates(S[0], S[1], S[2], S[3], S[4], self.pr, self.cs, self.irho, self.hq,
                       self.kind, self.cell, g.cell_start, g.nx, g.nz, k.h, k.mass, k.alpha,
-                      self.alpha_wall, k.eps, self.alpha_d, self.delta, k.c0, S[8], S[9],
+                      self.alpha_wall, k.eps, self.alpha_d, self.delta, k.c0, self.xs[0],
+                      self.xs[-1],
                       self.ax,
                       self.az, self.drho, self.xu, self.xw, self.mu)
 
@@ -222,8 +230,8 @@ class Simulation:
                         self.az, self.drho, self.xu, self.xw, dt, euler or self.step == 0,
                         self.gx, self.gz, k.rho0, self.paddle_u, self.paddle_w)
         if self.xsph_continuity:
-            S[8][:] = self.xu  # the XSPH velocity of this drift, for the next continuity
-            S[9][:] = self.xw
+            self.xs[0][:] = self.xu  # the XSPH velocity of this drift, for the next rates
+            self.xs[1][:] = self.xw
         if self.reflect:
             self.n_reflected += reflect_at_walls(S[0], S[1], S[2], S[3], S[5], S[6], self.kind,
                                                  *self.reflect_box, self.bed_holes)

@@ -131,8 +131,8 @@ def test_continuity_follows_the_particles_xsph_drift(consistent):
     sim.rates()                      # the XSPH velocity of the "last drift"
     xu, xw = sim.xu.copy(), sim.xw.copy()
     if sim.xsph_continuity:          # what integrate() keeps for the next rates
-        sim.S[8][:] = xu
-        sim.S[9][:] = xw
+        sim.xs[0][:] = xu
+        sim.xs[1][:] = xw
     sim.rates()
     fl = sim.kind == 0
     h, m = sim.k.h, sim.k.mass
