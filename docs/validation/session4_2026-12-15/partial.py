@@ -1,5 +1,5 @@
 import sys, json, xarray as xr
-sys.path.insert(0, "/work/main")
+sys.path.insert(0, ".")  # run from the repository root
 from sph.solver import load_checkpoint
 from sph.output import probes_dataset
 from sph.analysis.waves import wave_metrics
@@ -13,7 +13,7 @@ def show(name, ds):
     m = wave_metrics(ds, pc["H"], pc["T"], cfg["fluid"]["depth"], 0.0)
     print(name, {k: round(float(m[k]), 4) for k in keys}, {k: m[k] for k in m if "window" in k})
 show("dp0.0075", ds)
-for name, path in (("dp0.01", "/work/main/results/runs/wave_alone/probes.nc"), ("dp0.02", "/work/exp/s4/wa_base/probes.nc")):
+for name, path in (("dp0.01", "results/runs/wave_alone/probes.nc"), ("dp0.02", "/work/exp/s4/wa_base/probes.nc")):
     d = xr.open_dataset(path)
     show(name + " full", d)
     show(name + f" to {tmax:.1f}", d.sel(time=slice(0, tmax)))
