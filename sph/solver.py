@@ -86,9 +86,9 @@ class Simulation:
         self.shepard_every = ph["shepard_every"]
         self.delta = ph["delta"]
         self.xsph_continuity = bool(ph["xsph_continuity"])
-        # the XSPH velocity of the last drift (rows u, w), kept in cell order by sort(); with
-        # the switch off one row of zeros serves for both
-        self.xs = np.zeros((2 if self.xsph_continuity else 1, n))
+        # the XSPH velocity of the last drift (rows u, w), kept in cell order by sort(); none
+        # with the switch off (compute_rates then compiles without it)
+        self.xs = np.zeros((2, n)) if self.xsph_continuity else None
         self._xs2 = np.empty_like(self.xs) if self.xsph_continuity else None
         self.alpha_wall = ph["alpha"] * ph["wall_viscosity"]
         self.integrator = ph["integrator"]
@@ -170,11 +170,10 @@ class Simulation:
 
     def rates(self):
         g, k, S = self.grid, self.k, self.S
+        xsu, xsw = (self.xs[0], self.xs[1]) if self.xsph_continuity else (None, None)
         compute_rates(S[0], S[1], S[2], S[3], S[4], self.pr, self.cs, self.irho, self.hq,
                       self.kind, self.cell, g.cell_start, g.nx, g.nz, k.h, k.mass, k.alpha,
-                      self.alpha_wall, k.eps, self.alpha_d, self.delta, k.c0, self.xs[0],
-                      self.xs[-1],
-                      self.ax,
+                      self.alpha_wall, k.eps, self.alpha_d, self.delta, k.c0, xsu, xsw, self.ax,
                       self.az, self.drho, self.xu, self.xw, self.mu)
 
     def time_step(self):

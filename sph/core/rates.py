@@ -64,6 +64,11 @@ def compute_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx,
     Wall/paddle i (DBC): continuity from fluid and buffer neighbours only.
     Other kinds: nothing (their state is imposed by their part).
 
+    ``xsu``, ``xsw``: the XSPH velocity of the last drift, added to u in continuity
+    (physics.xsph_continuity), or None. None is a type of its own to Numba, so the two cases
+    compile to two versions and the ``is None`` tests are pruned at compile time: with the
+    switch off the pair loop reads nothing more than the slides' scheme does.
+
     ``pr``, ``irho``, ``hq`` come from ``equation_of_state`` (p/rho^2, 1/rho, g_z/c^2), so
     that a pair costs one square root and at most two divisions. The self pair (r = 0)
     contributes exactly zero to every sum, so it is not tested for.
@@ -98,10 +103,13 @@ def compute_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx,
         wi = w[i]
         if ki == _FLUID:
             # continuity with the velocity the particles drift with, u + the XSPH velocity of
-            # the last drift (xsu, xsw; zero when physics.xsph_continuity is off): then
+            # the last drift (xsu, xsw; None when physics.xsph_continuity is off): then
             # d/dt sum_j m W_ij = sum_j m (dr_i/dt - dr_j/dt) . grad_i W_ij holds for rho too
-            uci = ui + xsu[i]
-            wci = wi + xsw[i]
+            uci = ui
+            wci = wi
+            if xsu is not None:
+                uci += xsu[i]
+                wci += xsw[i]
             rhoi = rho[i]
             pri = pr[i]
             ci = cs[i]
@@ -127,7 +135,10 @@ def compute_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx,
                     du = ui - u[j]
                     dw = wi - w[j]
                     vr = du * dx + dw * dz
-                    sdr += ((uci - u[j] - xsu[j]) * dx + (wci - w[j] - xsw[j]) * dz) * f
+                    if xsu is not None:
+                        sdr += ((uci - u[j] - xsu[j]) * dx + (wci - w[j] - xsw[j]) * dz) * f
+                    else:
+                        sdr += vr * f
                     mu = h * vr / (r2 + eta2)
                     pij = pri + pr[j]
                     kj = kind[j]
@@ -168,7 +179,10 @@ def compute_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx,
                     if r2 >= r2max:
                         continue
                     f = wendland_f(math.sqrt(r2) * inv_h, alpha_d, h)
-                    sdr += ((ui - u[j] - xsu[j]) * dx + (wi - w[j] - xsw[j]) * dz) * f
+                    if xsu is not None:
+                        sdr += ((ui - u[j] - xsu[j]) * dx + (wi - w[j] - xsw[j]) * dz) * f
+                    else:
+                        sdr += ((ui - u[j]) * dx + (wi - w[j]) * dz) * f
             ax[i] = 0.0
             az[i] = 0.0
             drho[i] = mass * sdr
