@@ -28,8 +28,16 @@ scenes:
     snapshot_every: 1.0
   current_alone_lid_dp002: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.02, t_end: 20.0,
     snapshot_every: 1.0}
-  current_alone_60s: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.02, t_end: 60.0,
-    snapshot_every: 5.0}
+  # the long-run steadiness test in the opposing scene's 9.7 m tank, outlet 2.9 m past the
+  # probes (README "Currents": with it 0.68 m past them, as in current_alone.yaml, the
+  # profile at 3L sheared after 20 s)
+  current_alone_60s:
+    scene: config/scenes/current_alone.yaml
+    analysis: current
+    dp: 0.02
+    t_end: 60.0
+    snapshot_every: 5.0
+    set: [tank.length=9.7, parts.current.x_downstream=7.0, parts.sponge.x_start=7.6]
   sweep_current_th30_D10:
     scene: config/scenes/current_alone.yaml
     analysis: current
