@@ -160,9 +160,10 @@ SCHEMA = Dict({
         "dp": Num(0.01, 0.001, 0.1, lo_open=True, doc="particle spacing [m]"),
     }),
     "physics": Dict({
-        "h_over_dp": Num(2.0, 1.2, 2.5,
-                         doc="smoothing length h / dp (2.0: still water measured at rest; "
-                             "the slides' 1.7 drifts, see README)"),
+        "h_over_dp": Num(2.0, 1.2, 3.0,
+                         doc="smoothing length h / dp (2.0: still water measured at rest; 2.5 "
+                             "in the wave-alone scenes, fewer neighbours over-damp waves; "
+                             "the slides' 1.7 drifts; see README)"),
         "kappa": Num(10.0, 5.0, 40.0, doc="c0 = kappa sqrt(g depth_ref)"),
         "depth_ref": Num(None, 0.0, 100.0, lo_open=True, nullable=True,
                          doc="depth for c0 [m]; null: the fluid block's depth"),

@@ -11,10 +11,13 @@ resolution:
   dp: 0.01
 
 physics:
+  # h = 2.0 dp: 2.5 dp helped waves alone and waves following the current (dp = 0.02 m,
+  # H at 3L -8.3 % against -13.5 %) but not waves opposing it (H -28.1 % against -23.7 %,
+  # the phase fit lost); README "Why h = 2.5 dp in the wave-alone scenes"
   h_over_dp: 2.0
   delta: 0.1
-  # alpha 0.003 and free-slip walls: artificial viscosity is what damps the waves
-  # (wave_alone, dp = 0.02 m, 20 s: H at 3L -21.1 % with alpha = 0.01, -13.5 % with 0.003,
+  # alpha 0.003 and free-slip walls (measured at h = 2.0 dp; wave_alone, dp = 0.02 m,
+  # 20 s: H at 3L -21.1 % with alpha = 0.01, -13.5 % with 0.003,
   # -12.4 % adding free slip, -11.2 % with 0.001 and free slip); with the DBC no-slip bed the
   # current's profile at 3L shears to 0.049-0.099 m/s (README, "Currents")
   alpha: 0.003
