@@ -16,8 +16,8 @@ scenes:
     t_end: 20.0, snapshot_every: 2.5}
   wave_opposing_current_dp002: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.02,
     t_end: 20.0, snapshot_every: 2.5}
-  wave_alone_dp0075: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.0075, t_end: 20.0}
-  wave_following_current_dp0075: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.0075,
+  wave_alone_dp015: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.015, t_end: 20.0}
+  wave_following_current_dp015: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.015,
     t_end: 20.0}
   current_alone_nolid:
     scene: config/scenes/current_alone.yaml
@@ -28,124 +28,122 @@ scenes:
     snapshot_every: 1.0
   current_alone_lid_dp002: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.02, t_end: 20.0,
     snapshot_every: 1.0}
-  # the long-run steadiness test in the opposing scene's 9.7 m tank, outlet 2.9 m past the
-  # probes (README "Currents": with it 0.68 m past them, as in current_alone.yaml, the
-  # profile at 3L sheared after 20 s)
+  # the long-run steadiness test (current_alone.yaml's 9.7 m tank, outlet 2.9 m past the
+  # probes: README "Currents")
   current_alone_60s:
     scene: config/scenes/current_alone.yaml
     analysis: current
     dp: 0.02
     t_end: 60.0
     snapshot_every: 5.0
-    set: [tank.length=9.7, parts.current.x_downstream=7.0, parts.sponge.x_start=7.6]
   sweep_current_th30_D10:
     scene: config/scenes/current_alone.yaml
     analysis: current
     dp: 0.02
     t_end: 20.0
-    set: [parts.current.theta_deg=30, parts.current.D=0.1, parts.current.x_downstream=4.6]
+    set: [parts.current.theta_deg=30, parts.current.D=0.1, parts.current.x_downstream=6.9]
   sweep_following_th30_D10:
     scene: config/scenes/wave_following_current.yaml
     analysis: wave
     dp: 0.02
     t_end: 20.0
-    set: [parts.current.theta_deg=30, parts.current.D=0.1, parts.current.x_downstream=4.6]
+    set: [parts.current.theta_deg=30, parts.current.D=0.1, parts.current.x_downstream=6.9]
   sweep_current_th30_D20:
     scene: config/scenes/current_alone.yaml
     analysis: current
     dp: 0.02
     t_end: 20.0
-    set: [parts.current.theta_deg=30, parts.current.D=0.2, parts.current.x_downstream=4.6]
+    set: [parts.current.theta_deg=30, parts.current.D=0.2, parts.current.x_downstream=6.9]
   sweep_following_th30_D20:
     scene: config/scenes/wave_following_current.yaml
     analysis: wave
     dp: 0.02
     t_end: 20.0
-    set: [parts.current.theta_deg=30, parts.current.D=0.2, parts.current.x_downstream=4.6]
+    set: [parts.current.theta_deg=30, parts.current.D=0.2, parts.current.x_downstream=6.9]
   sweep_current_th30_D30:
     scene: config/scenes/current_alone.yaml
     analysis: current
     dp: 0.02
     t_end: 20.0
-    set: [parts.current.theta_deg=30, parts.current.D=0.3, parts.current.x_downstream=4.6]
+    set: [parts.current.theta_deg=30, parts.current.D=0.3, parts.current.x_downstream=6.9]
   sweep_following_th30_D30:
     scene: config/scenes/wave_following_current.yaml
     analysis: wave
     dp: 0.02
     t_end: 20.0
-    set: [parts.current.theta_deg=30, parts.current.D=0.3, parts.current.x_downstream=4.6]
+    set: [parts.current.theta_deg=30, parts.current.D=0.3, parts.current.x_downstream=6.9]
   sweep_current_th45_D10:
     scene: config/scenes/current_alone.yaml
     analysis: current
     dp: 0.02
     t_end: 20.0
-    set: [parts.current.theta_deg=45, parts.current.D=0.1, parts.current.x_downstream=4.6]
+    set: [parts.current.theta_deg=45, parts.current.D=0.1, parts.current.x_downstream=6.9]
   sweep_following_th45_D10:
     scene: config/scenes/wave_following_current.yaml
     analysis: wave
     dp: 0.02
     t_end: 20.0
-    set: [parts.current.theta_deg=45, parts.current.D=0.1, parts.current.x_downstream=4.6]
+    set: [parts.current.theta_deg=45, parts.current.D=0.1, parts.current.x_downstream=6.9]
   sweep_current_th45_D20:
     scene: config/scenes/current_alone.yaml
     analysis: current
     dp: 0.02
     t_end: 20.0
-    set: [parts.current.theta_deg=45, parts.current.D=0.2, parts.current.x_downstream=4.6]
+    set: [parts.current.theta_deg=45, parts.current.D=0.2, parts.current.x_downstream=6.9]
   sweep_following_th45_D20:
     scene: config/scenes/wave_following_current.yaml
     analysis: wave
     dp: 0.02
     t_end: 20.0
-    set: [parts.current.theta_deg=45, parts.current.D=0.2, parts.current.x_downstream=4.6]
+    set: [parts.current.theta_deg=45, parts.current.D=0.2, parts.current.x_downstream=6.9]
   sweep_current_th45_D30:
     scene: config/scenes/current_alone.yaml
     analysis: current
     dp: 0.02
     t_end: 20.0
-    set: [parts.current.theta_deg=45, parts.current.D=0.3, parts.current.x_downstream=4.6]
+    set: [parts.current.theta_deg=45, parts.current.D=0.3, parts.current.x_downstream=6.9]
   sweep_following_th45_D30:
     scene: config/scenes/wave_following_current.yaml
     analysis: wave
     dp: 0.02
     t_end: 20.0
-    set: [parts.current.theta_deg=45, parts.current.D=0.3, parts.current.x_downstream=4.6]
+    set: [parts.current.theta_deg=45, parts.current.D=0.3, parts.current.x_downstream=6.9]
   sweep_current_th60_D10:
     scene: config/scenes/current_alone.yaml
     analysis: current
     dp: 0.02
     t_end: 20.0
-    set: [parts.current.theta_deg=60, parts.current.D=0.1, parts.current.x_downstream=4.6]
+    set: [parts.current.theta_deg=60, parts.current.D=0.1, parts.current.x_downstream=6.9]
   sweep_following_th60_D10:
     scene: config/scenes/wave_following_current.yaml
     analysis: wave
     dp: 0.02
     t_end: 20.0
-    set: [parts.current.theta_deg=60, parts.current.D=0.1, parts.current.x_downstream=4.6]
+    set: [parts.current.theta_deg=60, parts.current.D=0.1, parts.current.x_downstream=6.9]
   sweep_current_th60_D20:
     scene: config/scenes/current_alone.yaml
     analysis: current
     dp: 0.02
     t_end: 20.0
-    set: [parts.current.theta_deg=60, parts.current.D=0.2, parts.current.x_downstream=4.6]
+    set: [parts.current.theta_deg=60, parts.current.D=0.2, parts.current.x_downstream=6.9]
   sweep_following_th60_D20:
     scene: config/scenes/wave_following_current.yaml
     analysis: wave
     dp: 0.02
     t_end: 20.0
-    set: [parts.current.theta_deg=60, parts.current.D=0.2, parts.current.x_downstream=4.6]
+    set: [parts.current.theta_deg=60, parts.current.D=0.2, parts.current.x_downstream=6.9]
   sweep_current_th60_D30:
     scene: config/scenes/current_alone.yaml
     analysis: current
     dp: 0.02
     t_end: 20.0
-    set: [parts.current.theta_deg=60, parts.current.D=0.3, parts.current.x_downstream=4.6]
+    set: [parts.current.theta_deg=60, parts.current.D=0.3, parts.current.x_downstream=6.9]
   sweep_following_th60_D30:
     scene: config/scenes/wave_following_current.yaml
     analysis: wave
     dp: 0.02
     t_end: 20.0
-    set: [parts.current.theta_deg=60, parts.current.D=0.3, parts.current.x_downstream=4.6]
+    set: [parts.current.theta_deg=60, parts.current.D=0.3, parts.current.x_downstream=6.9]
   # seed over 60 s (40 periods after the reflection first returns): the drift guard's test;
   # and the same with the first-order filters used before 2026-12-15 (README "Waves")
   absorb_seed:
@@ -186,6 +184,6 @@ scenes:
   hard_coarsest: {scene: config/scenes/hard/coarsest.yaml, analysis: stability}
   hard_cfl_max: {scene: config/scenes/hard/cfl_max.yaml, analysis: stability}
 convergence:
-  wave_alone: [wave_alone_dp002, wave_alone, wave_alone_dp0075]
-  wave_following_current: [wave_following_current_dp002, wave_following_current, wave_following_current_dp0075]
+  wave_alone: [wave_alone_dp002, wave_alone_dp015, wave_alone]
+  wave_following_current: [wave_following_current_dp002, wave_following_current_dp015, wave_following_current]
 effective_region: {H_tol: 0.1}

@@ -76,7 +76,7 @@ scenes:
     analysis: current
     dp: 0.02
     t_end: 3.0
-    set: [parts.current.theta_deg=30, parts.current.D=0.2, parts.current.x_downstream=4.6]
+    set: [parts.current.theta_deg=30, parts.current.D=0.2, parts.current.x_downstream=6.9]
 convergence:
   steep_wave: [conv_steep_dp0025, conv_steep_dp003, conv_steep_dp004]
 effective_region:

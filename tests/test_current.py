@@ -53,7 +53,7 @@ def test_layout_follows_the_sign_of_U(U):
 
 
 @pytest.mark.parametrize("key,value,words", [
-    ("parts.current.x_downstream", 5.2, "overlaps the sponge"),
+    ("parts.current.x_downstream", 7.4, "overlaps the sponge"),
     ("parts.current.x_upstream", 0.1, "paddle travel"),
     ("parts.current.x_downstream", 1.0, "overlaps the upstream opening"),
     ("parts.current.D", 0.02, "needs >= 2 columns"),
@@ -67,7 +67,8 @@ def test_bad_layouts_are_refused_by_key(key, value, words):
 
 def test_channel_past_the_right_wall_is_refused():
     with pytest.raises(ConfigError, match="x_downstream must be <="):
-        build(**{"parts.current.x_downstream": 7.1})
+        build(**{"parts.current.x_downstream": 9.3, "parts.sponge.x_start": 9.6,
+                 "parts.sponge.length": 0.1})
 
 
 def test_blocking_current_is_refused_before_the_run():

@@ -44,8 +44,9 @@ def _rates(sim, symmetric, delta=0.1):
 
 
 @pytest.fixture(scope="module", params=[
-    ("config/scenes/current_alone.yaml", ["resolution.dp=0.04"]),
-    ("config/scenes/wave_alone.yaml", ["resolution.dp=0.02", "physics.xsph_continuity=true",
+    ("config/scenes/current_alone.yaml", ["resolution.dp=0.04", "physics.eps=0.5"]),
+    ("config/scenes/wave_alone.yaml", ["resolution.dp=0.02", "physics.eps=0.5",
+                                       "physics.xsph_continuity=true",
                                        "physics.wall_viscosity=0.3"]),
 ], ids=["current_all_kinds", "waves_xsph_continuity"])
 def state(request):

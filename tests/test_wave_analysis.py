@@ -64,6 +64,25 @@ def test_wavelength_from_gauge_phases():
         assert L == pytest.approx(2 * math.pi / theory.wavenumber(W, D, U), rel=1e-6)
 
 
+def test_wavelength_with_gauges_over_half_a_wavelength_apart():
+    """The opposing scene's gauges (x = 1.5 ... 4.433 m, one gap of 0.619 m against
+    L/2 = 0.627 m, k dx = 3.10 rad) with 0.05 rad of phase noise: np.unwrap alone reads a
+    step past pi as a step back, and the wavelength comes out far off (the opposing runs'
+    "phase fit lost", L +91 %); unwrapping about the theory's phase recovers it."""
+    U = -0.08
+    k = theory.wavenumber(W, D, U)
+    x = np.array([1.5, 2.0, 2.5, 3.0, 3.5, 4.119, 4.244, 4.433])
+    noise = np.array([0.0, -0.03, 0.02, 0.0, -0.05, 0.05, -0.02, 0.01])
+    B = 0.0117 * np.exp(-1j * (k * x + noise))
+    L_true = 2 * math.pi / k
+    assert abs(wavelength_from_phases(x, B) / L_true - 1) > 0.2   # the plain unwrap fails
+    L = wavelength_from_phases(x, B, k_guess=theory.wavenumber(W, D, U))
+    assert L == pytest.approx(L_true, rel=0.01)
+    # a guess 20 % off still unwraps right: the fit, not the guess, gives L
+    L20 = wavelength_from_phases(x[::-1], B[::-1], k_guess=1.2 * k)
+    assert L20 == pytest.approx(L, rel=1e-9)
+
+
 def test_velocity_stats_crest_trough_and_mean():
     t = np.arange(0, 20, 0.025)
     eta = 0.0117 * np.cos(W * t - 0.3)

@@ -21,6 +21,14 @@ physics:
   # current's profile at 3L shears to 0.049-0.099 m/s (README, "Currents")
   alpha: 0.003
   wall_viscosity: 0.0
+  # no XSPH (eps = 0; the engine default is 0.5). Measured at dp = 0.02 m with the
+  # absorbing paddle closed by a wall over 60 s: with eps = 0.5 the particles compact (kernel
+  # sum 1.14 rho0 and nearest neighbour 0.71 dp by 60 s while the continuity density stays at
+  # 1.004 rho0), the level falls 25-30 mm and the incident height at 3L falls to 0.50-0.56 of
+  # the target over 50-60 s; with eps = 0 the level holds within 2.6 mm and the incident
+  # height stays at 0.925-1.003 of the target over 10-60 s. Wave alone at 20 s: H at 3L
+  # -2.72 % against -2.39 %, L -0.09 % against -1.18 % (README "Why no XSPH in the wave scenes")
+  eps: 0.0
 
 tank:
   length: 6.9           # 3L to the gauges, 0.6 m of room, then the sponge

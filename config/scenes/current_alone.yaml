@@ -11,10 +11,14 @@ resolution:
   dp: 0.01
 
 physics:
-  # h = 2.0 dp: 2.5 dp helped waves alone and waves following the current (dp = 0.02 m,
-  # H at 3L -8.3 % against -13.5 %) but not waves opposing it (H -28.1 % against -23.7 %,
-  # the phase fit lost); README "Why h = 2.5 dp in the wave-alone scenes"
-  h_over_dp: 2.0
+  # h = 2.5 dp and no XSPH (eps = 0), as in the wave-alone scenes (measured, dp = 0.02 m,
+  # 20 s, commit 773f189's engine; H at 3L, L, K_r, crest/trough/mean velocity NRMSE against
+  # Fenton + U): waves following, h = 2.0 dp with eps = 0.5 in the 7.5 m tank -15.7 %,
+  # -0.5 %, 1.1 %, 7.7/3.8/2.1 %; h = 2.5 dp, eps = 0, 9.7 m tank -6.2 %, -1.3 %, 1.0 %,
+  # 5.2/2.6/2.1 %. Waves opposing, h = 2.0 dp, eps = 0.5 -25.8 %, -1.8 %, 3.2 %,
+  # 12.2/5.3/4.4 %; h = 2.5 dp, eps = 0 -12.3 %, -1.0 %, 0.7 %, 7.1/3.4/2.1 %
+  # (README "Why h = 2.5 dp and no XSPH in the wave and current scenes")
+  h_over_dp: 2.5
   delta: 0.1
   # alpha 0.003 and free-slip walls (measured at h = 2.0 dp; wave_alone, dp = 0.02 m,
   # 20 s: H at 3L -21.1 % with alpha = 0.01, -13.5 % with 0.003,
@@ -22,12 +26,10 @@ physics:
   # current's profile at 3L shears to 0.049-0.099 m/s (README, "Currents")
   alpha: 0.003
   wall_viscosity: 0.0
-  # physics.xsph_continuity stays off: it holds the level (30 s, dp = 0.02 m: eta at 3L
-  # +0.3 mm against -2.3 mm at 25-30 s) but the profile at 3L shears faster (NRMSE against
-  # U over 10-20 s 18 % against 4.9 %; README "Continuity and XSPH")
+  eps: 0.0
 
 tank:
-  length: 7.5
+  length: 9.7
   height: 0.40
 
 fluid:
@@ -47,11 +49,11 @@ parts:
     D: 0.3
     theta_deg: 45.0
     x_upstream: 0.8
-    x_downstream: 4.8
+    x_downstream: 6.9
     n_b: 8
     rigid_lid: true
   sponge:
-    x_start: 5.4
+    x_start: 7.6
     length: 2.1
     alpha_s: 5.0
 

@@ -76,12 +76,22 @@ def gauge_harmonics(ds, T, d, U=0.0, ramp_periods=2.0, settle_periods=3.0, g=9.8
     return rows
 
 
-def wavelength_from_phases(x, B):
+def wavelength_from_phases(x, B, k_guess=None):
     """L = 2 pi / k from a straight-line fit of the unwrapped phase of B against x.
 
-    B = A exp(-i k x) for a progressive wave, so the phase falls by k per metre."""
+    B = A exp(-i k x) for a progressive wave, so the phase falls by k per metre. Gauges
+    further apart than L/2 make np.unwrap alone ambiguous (a step of k dx > pi is read as
+    k dx - 2 pi): with ``k_guess`` (the theory's wavenumber) the phase of B exp(i k_guess x),
+    which changes only by (k - k_guess) dx between gauges, is unwrapped instead, so that the
+    gauges may be up to pi / |k - k_guess| apart."""
     x = np.asarray(x, float)
-    ph = np.unwrap(np.angle(np.asarray(B)))
+    B = np.asarray(B, complex)
+    order = np.argsort(x)
+    x, B = x[order], B[order]
+    if k_guess is None:
+        ph = np.unwrap(np.angle(B))
+    else:
+        ph = np.unwrap(np.angle(B * np.exp(1j * k_guess * x))) - k_guess * x
     slope = np.polyfit(x, ph, 1)[0]
     return 2 * math.pi / abs(slope)
 
@@ -149,7 +159,8 @@ def wave_metrics(ds, H, T, d, U=0.0, gauge="g_3L",
     by_id = {r["gauge"]: r for r in rows}
     g = by_id[gauge]
     along = [r for r in rows if x_range[0] <= r["x"] <= x_range[1]]
-    L = wavelength_from_phases([r["x"] for r in along], [r["B1"] for r in along])
+    L = wavelength_from_phases([r["x"] for r in along], [r["B1"] for r in along],
+                               k_guess=theory.wavenumber(omega, d, U))
     xs = np.array([r["x"] for r in along])
     Hs = np.array([r["H1"] for r in along])
     decay_per_L = 1.0 - math.exp(np.polyfit(xs, np.log(Hs), 1)[0] * fen.L)

@@ -1,0 +1,104 @@
+"""workflow/scripts/run_archive.py: finished runs carried to another machine resume the
+workflow there; runs of another engine or another config entry are refused."""
+import importlib.util
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+from sph.output import source_hash
+
+ROOT = Path(__file__).resolve().parents[1]
+_spec = importlib.util.spec_from_file_location("run_archive", ROOT / "workflow/scripts/run_archive.py")
+ra = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(ra)
+
+
+def _fake_run(res: Path, run: str, h: str, particles: bool = False):
+    d = res / "runs" / run
+    d.mkdir(parents=True)
+    rng = np.random.default_rng(len(run))
+    xr.Dataset({"eta": (("time", "gauge"), rng.normal(size=(200, 3)))},
+               coords={"time": np.arange(200) * 0.05}).to_netcdf(d / "probes.nc")
+    if particles:
+        xr.Dataset({"x": (("particle", "time"), rng.normal(size=(500, 4)))}).to_netcdf(
+            d / "particles.nc")
+    (d / "summary.json").write_text(json.dumps({"sph_source_hash": h, "wall_seconds": 12.5}))
+    (res / "logs").mkdir(exist_ok=True)
+    (res / "logs" / f"simulate_{run}.log").write_text(f"log of {run}\n")
+    (res / "benchmarks").mkdir(exist_ok=True)
+    (res / "benchmarks" / f"simulate_{run}.tsv").write_text("s\tcpu_time\n12.5\t24.0\n")
+
+
+@pytest.fixture
+def setup(tmp_path):
+    h = source_hash()
+    cfg = {"results": "r", "threads": 2, "scenes": {
+        "a": {"scene": "config/scenes/still_water.yaml", "analysis": "still_water", "dp": 0.02},
+        "b": {"scene": "config/scenes/still_water.yaml", "analysis": "still_water", "dp": 0.03},
+        "c": {"scene": "config/scenes/wave_alone.yaml", "analysis": "wave", "dp": 0.02}}}
+    res = tmp_path / "res"
+    _fake_run(res, "a", h, particles=True)
+    _fake_run(res, "b", "0123456789abcdef")  # made by another engine
+    return h, cfg, res, tmp_path / "archive"
+
+
+def test_pack_takes_only_runs_of_this_engine(setup, capsys):
+    h, cfg, res, arc = setup
+    assert ra.pack(res, arc, cfg) == 1
+    assert sorted(p.name for p in (arc / "runs").iterdir()) == ["a"]
+    a = arc / "runs" / "a"
+    assert (a / "sph_source_hash").read_text().strip() == h
+    assert json.loads((a / "config_entry.json").read_text()) == cfg["scenes"]["a"]
+    for name in ("probes.nc", "particles.nc"):   # compressed, same values
+        with xr.open_dataset(res / "runs/a" / name) as x0, xr.open_dataset(a / name) as x1:
+            xr.testing.assert_identical(x0, x1)
+    assert (a / "simulate.log").read_text() == "log of a\n"
+    assert ra.pack(res, arc, cfg) == 0   # already there: untouched
+    ra.main(["list", str(arc), "--config", str(_write_cfg(cfg, arc.parent))])
+    assert "1 of 3 runs archived; to do: b c" in capsys.readouterr().out
+
+
+def _write_cfg(cfg, where: Path) -> Path:
+    p = where / "cfg.yaml"
+    p.write_text(yaml.safe_dump(cfg))
+    return p
+
+
+def test_unpack_restores_files_after_the_marker(setup):
+    h, cfg, res, arc = setup
+    ra.pack(res, arc, cfg)
+    new = arc.parent / "new"
+    with pytest.raises(SystemExit, match="numba_compiled"):
+        ra.unpack(arc, new, cfg)
+    new.mkdir()
+    marker = new / f".numba_compiled_{h}"
+    marker.touch()
+    os.utime(marker, (2e9, 2e9))   # a marker in the future: the outputs must come after it
+    assert ra.unpack(arc, new, cfg) == 1
+    for p in (new / "runs/a/summary.json", new / "runs/a/probes.nc",
+              new / "runs/a/particles.nc", new / "logs/simulate_a.log",
+              new / "benchmarks/simulate_a.tsv"):
+        assert p.stat().st_mtime > marker.stat().st_mtime, p
+    assert json.loads((new / "runs/a/summary.json").read_text())["wall_seconds"] == 12.5
+    assert not (new / "runs/b").exists()
+
+
+def test_unpack_refuses_another_engine_or_config(setup, capsys):
+    h, cfg, res, arc = setup
+    ra.pack(res, arc, cfg)
+    new = arc.parent / "new"
+    new.mkdir()
+    (new / f".numba_compiled_{h}").touch()
+    changed = json.loads(json.dumps(cfg))
+    changed["scenes"]["a"]["dp"] = 0.015
+    assert ra.unpack(arc, new, changed) == 0
+    assert "config entry differs" in capsys.readouterr().out
+    (arc / "runs/a/sph_source_hash").write_text("feedfacefeedface\n")
+    assert ra.unpack(arc, new, cfg) == 0
+    assert "engine hash feedfacefeedface differs" in capsys.readouterr().out
+    assert not (new / "runs/a").exists()

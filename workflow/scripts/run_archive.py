@@ -1,0 +1,168 @@
+"""Carry finished simulations of a workflow run from one machine to another, so that a
+reproduction longer than one machine's session resumes where it stopped.
+
+Usage:
+  python workflow/scripts/run_archive.py pack   RESULTS_DIR ARCHIVE_DIR [--config config/config.yaml]
+  python workflow/scripts/run_archive.py unpack ARCHIVE_DIR RESULTS_DIR [--config config/config.yaml]
+  python workflow/scripts/run_archive.py list   ARCHIVE_DIR               [--config config/config.yaml]
+
+pack copies, for every run of the config whose ``summary.json`` exists and was made by the
+current engine (``sph_source_hash`` equal to the hash of this checkout's ``sph/``), what the
+downstream rules read: ``summary.json``, ``probes.nc``, ``particles.nc`` (when the run wrote
+snapshots; netCDF files are rewritten with lossless zlib compression, same values), the
+simulate log and its Snakemake benchmark file, and the run's config entry. Runs already in
+the archive are left as they are.
+
+unpack refuses (and skips) a run whose engine hash or config entry differs from this
+checkout's; it copies the rest into RESULTS_DIR and sets their time stamps after the
+workflow's Numba marker, so that ``snakemake -n`` lists only the runs still to do. It needs
+the marker to exist: run ``snakemake --cores 2 RESULTS_DIR/.numba_compiled_<hash>`` first (the
+command is printed when it is missing).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+
+from sph.output import source_hash  # noqa: E402
+
+
+def _entry(cfg: dict, run: str) -> str:
+    return json.dumps(cfg["scenes"][run], sort_keys=True)
+
+
+def _hash_of(summary: Path) -> str | None:
+    s = json.loads(summary.read_text())
+    if "sph_source_hash" in s:
+        return s["sph_source_hash"]
+    return s.get("provenance", {}).get("sph_source_hash")
+
+
+def _copy_nc(src: Path, dst: Path, compress: bool):
+    """Copy a netCDF file; with compress, rewrite it with zlib (lossless: same values)."""
+    tmp = dst.with_name(dst.name + ".tmp")
+    if compress:
+        import xarray as xr
+        with xr.open_dataset(src) as ds:
+            ds.load()
+            enc = {v: {"zlib": True, "complevel": 4} for v in ds.data_vars
+                   if ds[v].dtype.kind in "fiu"}
+            ds.to_netcdf(tmp, engine="netcdf4", encoding=enc)
+    else:
+        shutil.copy2(src, tmp)
+    os.replace(tmp, dst)
+
+
+def _files(res: Path, run: str):
+    """(source, name in the archive) of one run's files."""
+    d = res / "runs" / run
+    out = [(d / "summary.json", "summary.json"), (d / "probes.nc", "probes.nc")]
+    if (d / "particles.nc").exists():
+        out.append((d / "particles.nc", "particles.nc"))
+    for src, name in ((res / "logs" / f"simulate_{run}.log", "simulate.log"),
+                      (res / "benchmarks" / f"simulate_{run}.tsv", "benchmark.tsv")):
+        if src.exists():
+            out.append((src, name))
+    return out
+
+
+def pack(res: Path, arc: Path, cfg: dict) -> int:
+    h = source_hash()
+    n = 0
+    for run in cfg["scenes"]:
+        summ = res / "runs" / run / "summary.json"
+        dst = arc / "runs" / run
+        if not summ.exists() or (dst / "summary.json").exists():
+            continue
+        if _hash_of(summ) != h or not (res / "runs" / run / "probes.nc").exists():
+            print(f"skip {run}: made by another engine ({_hash_of(summ)} != {h}) or incomplete")
+            continue
+        tmp = arc / "runs" / f".{run}.partial"
+        shutil.rmtree(tmp, ignore_errors=True)
+        tmp.mkdir(parents=True)
+        for src, name in _files(res, run):
+            if name.endswith(".nc"):
+                _copy_nc(src, tmp / name, compress=True)
+            else:
+                shutil.copy2(src, tmp / name)
+        (tmp / "config_entry.json").write_text(_entry(cfg, run) + "\n")
+        (tmp / "sph_source_hash").write_text(h + "\n")
+        os.replace(tmp, dst)  # the run appears in the archive whole or not at all
+        n += 1
+        print(f"packed {run}")
+    return n
+
+
+def unpack(arc: Path, res: Path, cfg: dict) -> int:
+    h = source_hash()
+    marker = res / f".numba_compiled_{h}"
+    if not marker.exists():
+        sys.exit(f"{marker} is missing: run `snakemake --cores 2 {marker}` first "
+                 f"(with the same --configfile), then unpack again")
+    n = 0
+    for d in sorted((arc / "runs").glob("*/summary.json")):
+        run = d.parent.name
+        src = d.parent
+        if run not in cfg["scenes"]:
+            print(f"skip {run}: not a run of this config")
+            continue
+        ah = (src / "sph_source_hash").read_text().strip()
+        if ah != h:
+            print(f"skip {run}: engine hash {ah} differs from this checkout's {h}")
+            continue
+        if (src / "config_entry.json").read_text().strip() != _entry(cfg, run):
+            print(f"skip {run}: its config entry differs from this config's")
+            continue
+        out = res / "runs" / run
+        out.mkdir(parents=True, exist_ok=True)
+        (res / "logs").mkdir(parents=True, exist_ok=True)
+        (res / "benchmarks").mkdir(parents=True, exist_ok=True)
+        dests = {"simulate.log": res / "logs" / f"simulate_{run}.log",
+                 "benchmark.tsv": res / "benchmarks" / f"simulate_{run}.tsv"}
+        now = max(time.time(), marker.stat().st_mtime + 1.0)
+        # summary.json last: the run counts as done only when everything else is in place
+        names = [p.name for p in src.iterdir() if p.name not in
+                 ("config_entry.json", "sph_source_hash", "summary.json")] + ["summary.json"]
+        for name in names:
+            dst = dests.get(name, out / name)
+            tmp = dst.with_name(dst.name + ".tmp")
+            shutil.copy2(src / name, tmp)
+            os.replace(tmp, dst)
+            os.utime(dst, (now, now))
+        n += 1
+        print(f"unpacked {run}")
+    return n
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("action", choices=["pack", "unpack", "list"])
+    ap.add_argument("src", type=Path)
+    ap.add_argument("dst", type=Path, nargs="?")
+    ap.add_argument("--config", type=Path, default=ROOT / "config" / "config.yaml")
+    a = ap.parse_args(argv)
+    import yaml
+    cfg = yaml.safe_load(a.config.read_text())
+    if a.action == "list":
+        have = {p.parent.name for p in (a.src / "runs").glob("*/summary.json")}
+        todo = [r for r in cfg["scenes"] if r not in have]
+        print(f"{len(have)} of {len(cfg['scenes'])} runs archived; to do: {' '.join(todo) or 'none'}")
+        return
+    if a.dst is None:
+        ap.error(f"{a.action} needs a destination")
+    if a.action == "pack":
+        print(f"{pack(a.src, a.dst, cfg)} runs packed into {a.dst}")
+    else:
+        print(f"{unpack(a.src, a.dst, cfg)} runs unpacked into {a.dst}")
+
+
+if __name__ == "__main__":
+    main()
