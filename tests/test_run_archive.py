@@ -52,7 +52,7 @@ def test_pack_takes_only_runs_of_this_engine(setup, capsys):
     assert ra.pack(res, arc, cfg) == 1
     assert sorted(p.name for p in (arc / "runs").iterdir()) == ["a"]
     a = arc / "runs" / "a"
-    assert (a / "sph_source_hash").read_text().strip() == h
+    assert json.loads((a / "summary.json").read_text())["sph_source_hash"] == h
     assert json.loads((a / "config_entry.json").read_text()) == cfg["scenes"]["a"]
     for name in ("probes.nc", "particles.nc"):   # compressed, same values
         with xr.open_dataset(res / "runs/a" / name) as x0, xr.open_dataset(a / name) as x1:
@@ -61,6 +61,9 @@ def test_pack_takes_only_runs_of_this_engine(setup, capsys):
     assert ra.pack(res, arc, cfg) == 0   # already there: untouched
     ra.main(["list", str(arc), "--config", str(_write_cfg(cfg, arc.parent))])
     assert "1 of 3 runs archived; to do: b c" in capsys.readouterr().out
+    tab = ra.table(arc, cfg).splitlines()
+    assert tab[2].startswith("| a | 0.02 |") and "| 12 |" in tab[2]
+    assert tab[-1] == "1 of 3 runs, 12 s = 0.2 min of simulation wall time"
 
 
 def _write_cfg(cfg, where: Path) -> Path:
@@ -98,7 +101,7 @@ def test_unpack_refuses_another_engine_or_config(setup, capsys):
     changed["scenes"]["a"]["dp"] = 0.015
     assert ra.unpack(arc, new, changed) == 0
     assert "config entry differs" in capsys.readouterr().out
-    (arc / "runs/a/sph_source_hash").write_text("feedfacefeedface\n")
+    (arc / "runs/a/summary.json").write_text(json.dumps({"sph_source_hash": "feedfacefeedface"}))
     assert ra.unpack(arc, new, cfg) == 0
     assert "engine hash feedfacefeedface differs" in capsys.readouterr().out
     assert not (new / "runs/a").exists()

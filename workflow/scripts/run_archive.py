@@ -5,19 +5,23 @@ Usage:
   python workflow/scripts/run_archive.py pack   RESULTS_DIR ARCHIVE_DIR [--config config/config.yaml]
   python workflow/scripts/run_archive.py unpack ARCHIVE_DIR RESULTS_DIR [--config config/config.yaml]
   python workflow/scripts/run_archive.py list   ARCHIVE_DIR               [--config config/config.yaml]
+  python workflow/scripts/run_archive.py table  ARCHIVE_DIR               [--config config/config.yaml]
 
 pack copies, for every run of the config whose ``summary.json`` exists and was made by the
 current engine (``sph_source_hash`` equal to the hash of this checkout's ``sph/``), what the
 downstream rules read: ``summary.json``, ``probes.nc``, ``particles.nc`` (when the run wrote
 snapshots; netCDF files are rewritten with lossless zlib compression, same values), the
 simulate log and its Snakemake benchmark file, and the run's config entry. Runs already in
-the archive are left as they are.
+the archive are left as they are. The engine hash travels inside ``summary.json``.
 
 unpack refuses (and skips) a run whose engine hash or config entry differs from this
 checkout's; it copies the rest into RESULTS_DIR and sets their time stamps after the
 workflow's Numba marker, so that ``snakemake -n`` lists only the runs still to do. It needs
 the marker to exist: run ``snakemake --cores 2 RESULTS_DIR/.numba_compiled_<hash>`` first (the
 command is printed when it is missing).
+
+list names the runs of the config still to do; table prints a Markdown table of the archived
+runs (resolution, particles, steps, wall seconds, particle-steps per second) and their total.
 """
 from __future__ import annotations
 
@@ -94,7 +98,6 @@ def pack(res: Path, arc: Path, cfg: dict) -> int:
             else:
                 shutil.copy2(src, tmp / name)
         (tmp / "config_entry.json").write_text(_entry(cfg, run) + "\n")
-        (tmp / "sph_source_hash").write_text(h + "\n")
         os.replace(tmp, dst)  # the run appears in the archive whole or not at all
         n += 1
         print(f"packed {run}")
@@ -114,7 +117,7 @@ def unpack(arc: Path, res: Path, cfg: dict) -> int:
         if run not in cfg["scenes"]:
             print(f"skip {run}: not a run of this config")
             continue
-        ah = (src / "sph_source_hash").read_text().strip()
+        ah = _hash_of(d)
         if ah != h:
             print(f"skip {run}: engine hash {ah} differs from this checkout's {h}")
             continue
@@ -130,7 +133,7 @@ def unpack(arc: Path, res: Path, cfg: dict) -> int:
         now = max(time.time(), marker.stat().st_mtime + 1.0)
         # summary.json last: the run counts as done only when everything else is in place
         names = [p.name for p in src.iterdir() if p.name not in
-                 ("config_entry.json", "sph_source_hash", "summary.json")] + ["summary.json"]
+                 ("config_entry.json", "summary.json")] + ["summary.json"]
         for name in names:
             dst = dests.get(name, out / name)
             tmp = dst.with_name(dst.name + ".tmp")
@@ -142,9 +145,34 @@ def unpack(arc: Path, res: Path, cfg: dict) -> int:
     return n
 
 
+def table(arc: Path, cfg: dict) -> str:
+    """Markdown table of the archived runs, in the config's order."""
+    rows = []
+    for run in cfg["scenes"]:
+        f = arc / "runs" / run / "summary.json"
+        if not f.exists():
+            continue
+        s = json.loads(f.read_text())
+        rows.append((run, s.get("dp_m", cfg["scenes"][run].get("dp")), s.get("simulated_time_s"),
+                     s.get("particles"),
+                     s.get("steps"), float(s["wall_seconds"]),
+                     s.get("particle_steps_per_s", float("nan")) / 1e6))
+    out = ["| run | dp [m] | simulated [s] | particles | steps | wall [s] | M particle-steps/s |",
+           "|---|---:|---:|---:|---:|---:|---:|"]
+    fmt = lambda v, f: "" if v is None else format(v, f)  # noqa: E731
+    for r, dp, ts, n, st, w, ps in rows:
+        out.append(f"| {r} | {fmt(dp, 'g')} | {fmt(ts, '.1f')} | {fmt(n, 'd')} | "
+                   f"{fmt(st, 'd')} | {w:.0f} | {ps:.2f} |")
+    tot = sum(r[5] for r in rows)
+    out.append("")
+    out.append(f"{len(rows)} of {len(cfg['scenes'])} runs, {tot:.0f} s = {tot / 60:.1f} min "
+               f"of simulation wall time")
+    return "\n".join(out)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("action", choices=["pack", "unpack", "list"])
+    ap.add_argument("action", choices=["pack", "unpack", "list", "table"])
     ap.add_argument("src", type=Path)
     ap.add_argument("dst", type=Path, nargs="?")
     ap.add_argument("--config", type=Path, default=ROOT / "config" / "config.yaml")
@@ -155,6 +183,9 @@ def main(argv=None):
         have = {p.parent.name for p in (a.src / "runs").glob("*/summary.json")}
         todo = [r for r in cfg["scenes"] if r not in have]
         print(f"{len(have)} of {len(cfg['scenes'])} runs archived; to do: {' '.join(todo) or 'none'}")
+        return
+    if a.action == "table":
+        print(table(a.src, cfg))
         return
     if a.dst is None:
         ap.error(f"{a.action} needs a destination")
