@@ -21,7 +21,9 @@ def profile_ids(ds, x=None):
 
 
 def default_window(ds, t_from=None, length=None):
-    """After the ramp plus one tank sloshing period, to the end (or ``length`` s of it)."""
+    """From 5 s after the ramp to the end (or ``length`` s of it); never less than the last
+    quarter of the run. The start-up seiche (period 2 L_tank / sqrt(g d), 11.3 s in the 9.7 m
+    tank) is not over by then: a 20 s run's window holds about one of its periods."""
     t = ds["time"].values
     t0 = float(ds.attrs.get("current_t0", 0.0))
     a = t0 + 5.0 if t_from is None else t_from
