@@ -43,7 +43,9 @@ for run, p in zip(snakemake.params.runs, snakemake.input.probes):  # noqa: F821
                  "H_tol": tol, "x_start_m": region[0], "x_end_m": region[1],
                  "length_m": region[1] - region[0], "H_ratio_at_3L": float(ratio[i3]),
                  "H_ratio_min": float(ratio.min()), "H_ratio_max": float(ratio.max())})
-    ax.plot(x, ratio, "o-", ms=3, label=f"SPH {run} (dp = {ds.attrs['dp_m']:g} m, U = {U:+.2f})")
+    n = len(rows) - 1   # ten colours, then the next line style and marker: no two curves alike
+    ax.plot(x, ratio, ["-", "--", ":"][(n // 10) % 3], marker="osd"[(n // 10) % 3], ms=3,
+            color=f"C{n % 10}", label=f"SPH {run} (dp = {ds.attrs['dp_m']:g} m, U = {U:+.2f})")
 ax.axhspan(1 - tol, 1 + tol, color="g", alpha=0.12, label=f"target ±{100 * tol:g} %")
 ax.axvline(4.119, color="k", ls=":", label="x = 3L (Umeyama gauge)")
 ax.set_xlabel("x [m]")
