@@ -27,7 +27,9 @@ def _fake_run(res: Path, run: str, h: str, particles: bool = False):
     if particles:
         xr.Dataset({"x": (("particle", "time"), rng.normal(size=(500, 4)))}).to_netcdf(
             d / "particles.nc")
-    (d / "summary.json").write_text(json.dumps({"sph_source_hash": h, "wall_seconds": 12.5}))
+    (d / "summary.json").write_text(json.dumps({
+        "sph_source_hash": h, "wall_seconds": 12.5, "dp_m": 0.02, "simulated_time_s": 1.0,
+        "particles": 500, "steps": 1000, "particle_steps_per_s": 500 * 1000 / 12.5}))
     (res / "logs").mkdir(exist_ok=True)
     (res / "logs" / f"simulate_{run}.log").write_text(f"log of {run}\n")
     (res / "benchmarks").mkdir(exist_ok=True)
@@ -62,7 +64,7 @@ def test_pack_takes_only_runs_of_this_engine(setup, capsys):
     ra.main(["list", str(arc), "--config", str(_write_cfg(cfg, arc.parent))])
     assert "1 of 3 runs archived; to do: b c" in capsys.readouterr().out
     tab = ra.table(arc, cfg).splitlines()
-    assert tab[2].startswith("| a | 0.02 |") and "| 12 |" in tab[2]
+    assert tab[2] == "| a | 0.02 | 1.0 | 500 | 1000 | 12 | 0.04 |"
     assert tab[-1] == "1 of 3 runs, 12 s = 0.2 min of simulation wall time"
 
 

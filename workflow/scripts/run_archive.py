@@ -153,16 +153,12 @@ def table(arc: Path, cfg: dict) -> str:
         if not f.exists():
             continue
         s = json.loads(f.read_text())
-        rows.append((run, s.get("dp_m", cfg["scenes"][run].get("dp")), s.get("simulated_time_s"),
-                     s.get("particles"),
-                     s.get("steps"), float(s["wall_seconds"]),
-                     s.get("particle_steps_per_s", float("nan")) / 1e6))
+        rows.append((run, s["dp_m"], s["simulated_time_s"], s["particles"], s["steps"],
+                     float(s["wall_seconds"]), s["particle_steps_per_s"] / 1e6))
     out = ["| run | dp [m] | simulated [s] | particles | steps | wall [s] | M particle-steps/s |",
            "|---|---:|---:|---:|---:|---:|---:|"]
-    fmt = lambda v, f: "" if v is None else format(v, f)  # noqa: E731
     for r, dp, ts, n, st, w, ps in rows:
-        out.append(f"| {r} | {fmt(dp, 'g')} | {fmt(ts, '.1f')} | {fmt(n, 'd')} | "
-                   f"{fmt(st, 'd')} | {w:.0f} | {ps:.2f} |")
+        out.append(f"| {r} | {dp:g} | {ts:.1f} | {n} | {st} | {w:.0f} | {ps:.2f} |")
     tot = sum(r[5] for r in rows)
     out.append("")
     out.append(f"{len(rows)} of {len(cfg['scenes'])} runs, {tot:.0f} s = {tot / 60:.1f} min "
