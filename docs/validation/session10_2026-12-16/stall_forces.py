@@ -4,6 +4,7 @@
     python docs/validation/session10_2026-12-16/stall_forces.py forces RUN T1,T2,... XA,XB [KEY=VALUE ...]
     python docs/validation/session10_2026-12-16/stall_forces.py decompose RUN T1,T2,... XA,XB
     python docs/validation/session10_2026-12-16/stall_forces.py phi RUN T1,T2,...
+    python docs/validation/session10_2026-12-16/stall_forces.py surface RUN T0,T1
 
 RUN is a run directory with particles.nc (snapshots of every particle) and the scene config in
 its attributes. Fluid in x = XA..XB only, in 2 cm height bands.
@@ -18,6 +19,10 @@ decompose:  the sum form's pressure acceleration of each fluid particle split as
             E_x = sum_j (m/rho_j) grad_x W_ij (the gradient of the volume fraction phi).
 phi:        phi_i = sum_j (m/rho_j) W_ij (fluid, wall and buffer neighbours) by x bin and height
             band, and rho / rho_hydrostatic - 1, with the inlet's and outlet's fluid apart.
+surface:    in 0.5 m bins over x = 2-6 m, averaged over the snapshots in T0..T1: the level
+            from the highest particles (mean of the ten highest + dp/2, minus d), and the
+            pressure above the local hydrostatic rho0 g (eta - z) of the top row and of the
+            fluid 2.5-5 dp below the level.
 """
 import json
 import sys
@@ -175,6 +180,31 @@ def phi(run, ts):
                   f"rho/rho_h - 1 {1e3 * np.mean(R[idx] / rh - 1):+6.2f}e-3")
 
 
+def surface(run, tt):
+    d, cfg, dp, h = _load(run)
+    depth = cfg["fluid"]["depth"]
+    xe = np.arange(2.0, 6.01, 0.5)
+    T = d.time.values
+    its = [i for i in range(len(T)) if tt[0] <= T[i] <= tt[1]]
+    eta, top, below = (np.zeros(len(xe) - 1) for _ in range(3))
+    for it in its:
+        _, s, kind = _snap(d, T[it])
+        X, Z, P = s["x"], s["z"], s["p"]
+        for b, a in enumerate(xe[:-1]):
+            m = (kind == 0) & (X >= a) & (X < a + 0.5)
+            e = np.sort(Z[m])[-10:].mean() + dp / 2
+            s1 = m & (Z > e - 1.5 * dp)
+            s3 = m & (Z <= e - 2.5 * dp) & (Z > e - 5 * dp)
+            eta[b] += (e - depth) / len(its)
+            top[b] += (P[s1] - 1000.0 * 9.81 * (e - Z[s1])).mean() / len(its)
+            below[b] += (P[s3] - 1000.0 * 9.81 * (e - Z[s3])).mean() / len(its)
+    print(f"{run}: {tt[0]:g}-{tt[1]:g} s ({len(its)} snapshots); x bins from",
+          " ".join(f"{v:6.2f}" for v in xe[:-1]))
+    print("  level - d [mm]              ", " ".join(f"{1e3 * v:6.2f}" for v in eta))
+    print("  top row, p excess [Pa]      ", " ".join(f"{v:6.1f}" for v in top))
+    print("  2.5-5 dp down, p excess [Pa]", " ".join(f"{v:6.1f}" for v in below))
+
+
 if __name__ == "__main__":
     cmd, run = sys.argv[1], sys.argv[2]
     nums = lambda a: [float(v) for v in a.split(",")]  # noqa: E731
@@ -186,5 +216,7 @@ if __name__ == "__main__":
         decompose(run, nums(sys.argv[3]), nums(sys.argv[4]))
     elif cmd == "phi":
         phi(run, nums(sys.argv[3]))
+    elif cmd == "surface":
+        surface(run, nums(sys.argv[3]))
     else:
         raise SystemExit(__doc__)
