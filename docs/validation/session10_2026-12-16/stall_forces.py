@@ -30,15 +30,20 @@ import sys
 import numpy as np
 import xarray as xr
 
+sys.path.insert(0, ".")
+from sph.config import parse_override, set_dotted, validate  # noqa: E402
+from sph.core.kernel import alpha_d  # noqa: E402
+from sph.scene import constants, hydrostatic_density  # noqa: E402
+
 BANDS = np.arange(0.0, 0.33, 0.02)
 
 
 def _load(run):
+    """The snapshots and the run's own validated scene config and constants (dp, h, mass,
+    rho0, g, c0 as the engine derives them)."""
     d = xr.open_dataset(f"{run}/particles.nc")
-    cfg = json.loads(d.attrs["scene_config_json"])
-    dp = cfg["resolution"]["dp"]
-    h = cfg["physics"]["h_over_dp"] * dp
-    return d, cfg, dp, h
+    cfg = validate(json.loads(d.attrs["scene_config_json"]))
+    return d, cfg, constants(cfg)
 
 
 def _snap(d, t):
@@ -48,7 +53,8 @@ def _snap(d, t):
 
 
 def _wendland(q, h):
-    ad = 7.0 / (4.0 * np.pi * h * h)
+    """W and dW/dr of sph.core.kernel (scalar, jitted there) for arrays of q = r/h."""
+    ad = alpha_d(h)
     return ad * (1 - q / 2) ** 4 * (2 * q + 1), ad * (-5.0 * q * (1 - q / 2) ** 3) / h
 
 
@@ -78,14 +84,10 @@ def lagrangian(run, tt, xx):
 
 
 def forces(run, ts, xx, sets):
-    sys.path.insert(0, ".")
-    from sph.config import validate
     from sph.solver import Simulation
-    d, cfg, *_ = _load(run)
-    for kv in sets:
-        key, v = kv.split("=")
-        sec, name = key.split(".")
-        cfg[sec][name] = float(v)
+    d, cfg, _ = _load(run)
+    for text in sets:
+        set_dotted(cfg, *parse_override(text))
     sim = Simulation(validate(cfg))
     if d.sizes["particle"] != sim.n:
         raise SystemExit("particles.nc and the scene disagree on the particle count")
@@ -116,8 +118,8 @@ def forces(run, ts, xx, sets):
 
 
 def decompose(run, ts, xx):
-    d, cfg, dp, h = _load(run)
-    m = cfg["physics"]["rho0"] * dp * dp if "rho0" in cfg["physics"] else 1000.0 * dp * dp
+    d, cfg, k = _load(run)
+    h, m = k.h, k.mass
     nb = len(BANDS) - 1
     acc = {k: np.zeros(nb) for k in ("A1", "A2", "diff", "Ex")}
     num = np.zeros(nb)
@@ -152,12 +154,8 @@ def decompose(run, ts, xx):
 
 
 def phi(run, ts):
-    d, cfg, dp, h = _load(run)
-    m = 1000.0 * dp * dp
-    depth = cfg["fluid"]["depth"]
-    g = cfg["physics"].get("g", 9.81)
-    c0 = cfg["physics"].get("kappa", 10.0) * np.sqrt(g * depth)
-    B = 1000.0 * c0 * c0 / 7.0
+    d, cfg, k = _load(run)
+    h, m = k.h, k.mass
     cur = cfg["parts"]["current"]
     xin = cur["x_upstream"] if cur["U"] > 0 else cur["x_downstream"]
     boxes = [("fluid above the inlet, 0-2h", (xin, xin + 0.45), (0, 2 * h)),
@@ -175,14 +173,14 @@ def phi(run, ts):
                 sel = r < 2 * h
                 W, _ = _wendland(r[sel] / h, h)
                 ph.append((m / R[sel] * W).sum())
-            rh = 1000.0 * (1 + 1000.0 * g * (depth - Z[idx]) / B) ** (1 / 7)
+            rh = hydrostatic_density(Z[idx], k.depth, k)
             print(f"  {name:32s} n {len(idx):5d}  phi {np.mean(ph):.4f}  "
                   f"rho/rho_h - 1 {1e3 * np.mean(R[idx] / rh - 1):+6.2f}e-3")
 
 
 def surface(run, tt):
-    d, cfg, dp, h = _load(run)
-    depth = cfg["fluid"]["depth"]
+    d, cfg, k = _load(run)
+    dp, depth, rg = k.dp, k.depth, k.rho0 * k.g
     xe = np.arange(2.0, 6.01, 0.5)
     T = d.time.values
     its = [i for i in range(len(T)) if tt[0] <= T[i] <= tt[1]]
@@ -196,8 +194,8 @@ def surface(run, tt):
             s1 = m & (Z > e - 1.5 * dp)
             s3 = m & (Z <= e - 2.5 * dp) & (Z > e - 5 * dp)
             eta[b] += (e - depth) / len(its)
-            top[b] += (P[s1] - 1000.0 * 9.81 * (e - Z[s1])).mean() / len(its)
-            below[b] += (P[s3] - 1000.0 * 9.81 * (e - Z[s3])).mean() / len(its)
+            top[b] += (P[s1] - rg * (e - Z[s1])).mean() / len(its)
+            below[b] += (P[s3] - rg * (e - Z[s3])).mean() / len(its)
     print(f"{run}: {tt[0]:g}-{tt[1]:g} s ({len(its)} snapshots); x bins from",
           " ".join(f"{v:6.2f}" for v in xe[:-1]))
     print("  level - d [mm]              ", " ".join(f"{1e3 * v:6.2f}" for v in eta))
