@@ -82,11 +82,22 @@ def _reference_forces(x, z, u, w, rho, cell, cell_start, nx, nz, h, mass, alpha,
         drho[i] = mass * sdr
 
 
+@njit_parallel
+def _reference_cells(x, z, x0, z0, inv_s, nx, nz, cell):
+    """Row-major cell index (``cz * nx + cx``) of every particle, clamped into the grid: the
+    reference keeps the textbook row-major cell list whatever order the engine uses, so
+    that its figure stays comparable from one commit to the next."""
+    for i in prange(x.shape[0]):
+        cx = min(max(int(math.floor((x[i] - x0) * inv_s)), 0), nx - 1)
+        cz = min(max(int(math.floor((z[i] - z0) * inv_s)), 0), nz - 1)
+        cell[i] = cz * nx + cx
+
+
 def time_reference(sim, steps: int) -> float:
     """Wall time of ``steps`` bare reference steps (cell-list rebuild + one force pass) on
     the particles of ``sim``."""
     import numpy as np
-    from .core.neighbours import Grid, compute_cells, counting_sort, gather_rows
+    from .core.neighbours import Grid, counting_sort, gather_rows
     k, sg = sim.k, sim.grid
     # the reference's own grid: cells of side 2h, 3 x 3 window (the textbook cell list)
     g = Grid(sg.x0, sg.z0, sg.x0 + sg.nx * sg.s, sg.z0 + sg.nz * sg.s, 2.0 * k.h)
@@ -99,11 +110,11 @@ def time_reference(sim, steps: int) -> float:
     ax, az, drho = np.zeros(sim.n), np.zeros(sim.n), np.zeros(sim.n)
     t0 = time.perf_counter()
     for _ in range(steps):
-        compute_cells(S[0], S[1], g.x0, g.z0, 1.0 / g.s, g.nx, g.nz, cell)
+        _reference_cells(S[0], S[1], g.x0, g.z0, 1.0 / g.s, g.nx, g.nz, cell)
         counting_sort(cell, g.ncell, perm, start, count)
         gather_rows(S, perm, S2)
         S, S2 = S2, S
-        compute_cells(S[0], S[1], g.x0, g.z0, 1.0 / g.s, g.nx, g.nz, cell)
+        _reference_cells(S[0], S[1], g.x0, g.z0, 1.0 / g.s, g.nx, g.nz, cell)
         _reference_forces(S[0], S[1], S[2], S[3], S[4], cell, start, g.nx, g.nz, k.h,
                           k.mass, k.alpha, k.c0, k.rho0, sim.alpha_d, sim.delta, ax, az, drho)
     return time.perf_counter() - t0

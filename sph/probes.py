@@ -29,8 +29,8 @@ def _fraction(px, pz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz, h, mas
     xa, xb, za, zb = cell_window(point_cell(px, pz, x0, z0, inv_s, nx, nz), nx, nz)
     r2max = 4.0 * h * h
     s = 0.0
-    for rz in range(za, zb):
-        for j in range(cell_start[rz * nx + xa], cell_start[rz * nx + xb + 1]):
+    for rx in range(xa, xb + 1):
+        for j in range(cell_start[rx * nz + za], cell_start[rx * nz + zb]):
             if kind[j] != _FLUID:
                 continue
             dx = px - x[j]
@@ -76,8 +76,8 @@ def sample_points(px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, n
         sw = 0.0
         sp = 0.0
         s = 0.0
-        for rz in range(za, zb):
-            for j in range(cell_start[rz * nx + xa], cell_start[rz * nx + xb + 1]):
+        for rx in range(xa, xb + 1):
+            for j in range(cell_start[rx * nz + za], cell_start[rx * nz + zb]):
                 if kind[j] != _FLUID:
                     continue
                 dx = px[k] - x[j]

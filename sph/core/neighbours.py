@@ -1,11 +1,15 @@
 """Cell-linked neighbour search with particles stored in cell order.
 
 The domain is covered by square cells of side ``2h / CELLS_PER_SUPPORT`` (h with the
-default 2), numbered row-major (``cell = cz * nx + cx``). Each step the particles are
+default 2), numbered column-major (``cell = cx * nz + cz``). Each step the particles are
 counting-sorted by cell and every per-particle array is permuted into that order, so the
-particles of horizontally adjacent cells are one contiguous slice: a particle's neighbours
-are the ``2 W + 1`` slices ``cell_start[row * nx + cx - W] : cell_start[row * nx + cx + W +
-1]``, one per row, with W = CELLS_PER_SUPPORT. Cells of side h with a 5 x 5 window test 50
+particles of vertically adjacent cells are one contiguous slice: a particle's neighbours
+are the ``2 W + 1`` slices ``cell_start[col * nz + cz - W] : cell_start[col * nz + cz + W +
+1]``, one per column, with W = CELLS_PER_SUPPORT. Column-major rather than row-major
+because a sweep up a column then reads each neighbouring column as one stream that only
+moves forward: in a deep tank (bench, 10^6 particles, 362 rows of cells) the symmetric
+pass ran 1.42 times faster than with rows (same call, 2 threads; 1.15 at 10^5 particles;
+session 11). Cells of side h with a 5 x 5 window test 50
 candidates per particle at h = 1.414 dp where cells of side 2h with 3 x 3 test 72, for the
 same ~25 neighbours; at 10^5 particles the pair pass went from 20.2 to 12.7 ms per step
 (2 threads, this machine).
@@ -44,8 +48,8 @@ class Grid:
 def cell_window(c, nx, nz):
     """Columns xa..xb and rows za..zb-1 of the (2 W + 1)^2 cells around cell c, clipped to
     the grid (W = CELLS_PER_SUPPORT)."""
-    cx = c % nx
-    cz = c // nx
+    cx = c // nz
+    cz = c % nz
     xa = max(cx - CELLS_PER_SUPPORT, 0)
     xb = min(cx + CELLS_PER_SUPPORT, nx - 1)
     za = max(cz - CELLS_PER_SUPPORT, 0)
@@ -58,7 +62,7 @@ def point_cell(px, pz, x0, z0, inv_s, nx, nz):
     """Cell of the point (px, pz), clamped into the grid."""
     cx = min(max(int(math.floor((px - x0) * inv_s)), 0), nx - 1)
     cz = min(max(int(math.floor((pz - z0) * inv_s)), 0), nz - 1)
-    return cz * nx + cx
+    return cx * nz + cz
 
 
 @njit_parallel
@@ -76,7 +80,7 @@ def compute_cells(x, z, x0, z0, inv_s, nx, nz, cell):
             cz = 0
         elif cz >= nz:
             cz = nz - 1
-        cell[i] = cz * nx + cx
+        cell[i] = cx * nz + cz
 
 
 @njit
@@ -133,9 +137,9 @@ def neighbour_lists(x, z, grid: Grid, radius):
     nx, nz = grid.nx, grid.nz
     for k in range(n):
         xa, xb, za, zb = cell_window(cs[k], nx, nz)
-        for rz in range(za, zb):
-            a = grid.cell_start[rz * nx + xa]
-            b = grid.cell_start[rz * nx + xb + 1]
+        for rx in range(xa, xb + 1):
+            a = grid.cell_start[rx * nz + za]
+            b = grid.cell_start[rx * nz + zb]
             for j in range(a, b):
                 if j != k and (xs[k] - xs[j]) ** 2 + (zs[k] - zs[j]) ** 2 < radius * radius:
                     out[perm[k]].add(int(perm[j]))

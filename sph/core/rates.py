@@ -124,9 +124,9 @@ def compute_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx,
             sxw = 0.0
             smu = 0.0
             sdd = 0.0
-            for rz in range(za, zb):
-                j0 = cell_start[rz * nx + xa]
-                j1 = cell_start[rz * nx + xb + 1]
+            for rx in range(xa, xb + 1):
+                j0 = cell_start[rx * nz + za]
+                j1 = cell_start[rx * nz + zb]
                 for j in range(j0, j1):
                     dx = xi - x[j]
                     dz = zi - z[j]
@@ -169,9 +169,9 @@ def compute_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx,
             mu_max[i] = smu
         elif ki == _WALL or ki == _PADDLE:
             sdr = 0.0
-            for rz in range(za, zb):
-                j0 = cell_start[rz * nx + xa]
-                j1 = cell_start[rz * nx + xb + 1]
+            for rx in range(xa, xb + 1):
+                j0 = cell_start[rx * nz + za]
+                j1 = cell_start[rx * nz + zb]
                 for j in range(j0, j1):
                     kj = kind[j]
                     if kj == _WALL or kj == _PADDLE or kj == 5:
@@ -216,8 +216,8 @@ def shepard_filter(x, z, rho, kind, cell, cell_start, nx, nz, h, alpha_d, out):
         xa, xb, za, zb = cell_window(cell[i], nx, nz)
         num = 0.0
         den = 0.0
-        for rz in range(za, zb):
-            for j in range(cell_start[rz * nx + xa], cell_start[rz * nx + xb + 1]):
+        for rx in range(xa, xb + 1):
+            for j in range(cell_start[rx * nz + za], cell_start[rx * nz + zb]):
                 dx = x[i] - x[j]
                 dz = z[i] - z[j]
                 r2 = dx * dx + dz * dz
@@ -261,11 +261,11 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
                       ax, az, drho, xu, xw, mu_max, chunks, acc):
     """The same rates as :func:`compute_rates`, each pair evaluated once (Newton's third law).
 
-    Particle i in cell (cz, cx) meets the half window: the particles after it in its own
-    cell and in cells (cz, cx+1..cx+2), and cells (rz, cx+1..cx+2) for rz < cz and
-    (rz, cx..cx+2) for rz > cz, rows within 2 of cz; every unordered pair of cells of the
-    5 x 5 window is met once. In row-major cell order each row of that half window is one
-    contiguous slice. The pair's terms go to i and, with the signs of the antisymmetric
+    Particle i in cell (cx, cz) meets the half window: the particles after it in its own
+    cell and in cells (cx, cz+1..cz+2), and the five cells (cx+1..cx+2, cz-2..cz+2) of each
+    of the next two columns; every unordered pair of cells of the 5 x 5 window is met once.
+    In column-major cell order each column of that half window is one contiguous slice
+    (three slices per particle), and as cz climbs each slice only moves forward. The pair's terms go to i and, with the signs of the antisymmetric
     forms, to j. A particle of columns [a, b) writes only to columns [a, b + 2), so chunks
     of >= 2 columns (``chunks``, from :func:`column_chunks`) taken even ones first, then odd
     ones, never write to the same particle at once: no atomics and no per-thread copies, and
@@ -295,7 +295,9 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
             for cx in range(chunks[ch], chunks[ch + 1]):
                 xr = min(cx + CELLS_PER_SUPPORT, nx - 1)     # last column of the half window
                 for cz in range(nz):
-                    c = cz * nx + cx
+                    c = cx * nz + cz
+                    za = max(cz - CELLS_PER_SUPPORT, 0)
+                    zb = min(cz + CELLS_PER_SUPPORT, nz - 1)   # last row of the window
                     for i in range(cell_start[c], cell_start[c + 1]):
                         ki = kind[i]
                         fi = ki == _FLUID
@@ -321,17 +323,12 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
                         sxu = 0.0
                         sxw = 0.0
                         smu = 0.0
-                        for rz in range(max(cz - CELLS_PER_SUPPORT, 0),
-                                        min(cz + CELLS_PER_SUPPORT + 1, nz)):
-                            if rz < cz:
-                                if cx + 1 > xr:
-                                    continue
-                                j0 = cell_start[rz * nx + cx + 1]
-                            elif rz == cz:
+                        for rx in range(cx, xr + 1):
+                            if rx == cx:
                                 j0 = i + 1
                             else:
-                                j0 = cell_start[rz * nx + cx]
-                            j1 = cell_start[rz * nx + xr + 1]
+                                j0 = cell_start[rx * nz + za]
+                            j1 = cell_start[rx * nz + zb + 1]
                             for j in range(j0, j1):
                                 dx = xi - x[j]
                                 dz = zi - z[j]
