@@ -39,6 +39,12 @@ def source_hash() -> str:
     return source_digest(lambda rel: rel.startswith("analysis/") or rel == "bench.py")
 
 
+# taken when the package is imported, at the start of a run: the code that runs is the code
+# loaded then, whatever is edited in sph/ before the run ends (a 72-min run's summary.json
+# once carried the hash of sources edited while it ran)
+RUN_SOURCE_HASH = source_hash()
+
+
 def _atomic_netcdf(ds: xr.Dataset, path: Path):
     tmp = path.with_name(path.name + ".tmp")
     ds.to_netcdf(tmp, engine="netcdf4")
@@ -60,7 +66,7 @@ def provenance(sim, threads) -> dict:
         "scene_config_json": json.dumps(sim.cfg, sort_keys=True),
         "run_id": sim.run_id,
         "sph_version": __version__,
-        "sph_source_hash": source_hash(),
+        "sph_source_hash": RUN_SOURCE_HASH,
         "numba_version": numba.__version__,
         "numba_threads": int(threads),
         "wall_seconds": float(sim.wall_seconds),
@@ -162,7 +168,7 @@ def summary(sim, threads) -> dict:
         "h_m": sim.k.h,
         "c0_m_s": sim.k.c0,
         "sph_version": __version__,
-        "sph_source_hash": source_hash(),
+        "sph_source_hash": RUN_SOURCE_HASH,
     }
 
 
