@@ -26,8 +26,8 @@ def kernel_sum(x, z, rho, kind, cell, cell_start, nx, nz, h, mass, alpha_d, phi)
         if kind[i] != 0:
             continue
         xa, xb, za, zb = cell_window(cell[i], nx, nz)
-        for rz in range(za, zb):
-            for j in range(cell_start[rz * nx + xa], cell_start[rz * nx + xb + 1]):
+        for rx in range(xa, xb + 1):
+            for j in range(cell_start[rx * nz + za], cell_start[rx * nz + zb]):
                 dx = x[i] - x[j]
                 dz = z[i] - z[j]
                 r2 = dx * dx + dz * dz
@@ -44,8 +44,8 @@ def masked_diffusion(x, z, rho, irho, hq, kind, cell, cell_start, nx, nz, h, mas
             continue
         xa, xb, za, zb = cell_window(cell[i], nx, nz)
         s = 0.0
-        for rz in range(za, zb):
-            for j in range(cell_start[rz * nx + xa], cell_start[rz * nx + xb + 1]):
+        for rx in range(xa, xb + 1):
+            for j in range(cell_start[rx * nz + za], cell_start[rx * nz + zb]):
                 if kind[j] != 0 or phi[j] < phi_min:
                     continue
                 dx = x[i] - x[j]

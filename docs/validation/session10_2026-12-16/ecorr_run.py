@@ -19,8 +19,8 @@ def e_phi(x,z,rho,kind,cell,cell_start,nx,nz,h,mass,alpha_d,E,phi):
         E[0,i]=0.0; E[1,i]=0.0; phi[i]=0.0
         if kind[i]!=0: continue
         xa,xb,za,zb=cell_window(cell[i],nx,nz)
-        for rz in range(za,zb):
-            for j in range(cell_start[rz*nx+xa], cell_start[rz*nx+xb+1]):
+        for rx in range(xa, xb + 1):
+            for j in range(cell_start[rx * nz + za], cell_start[rx * nz + zb]):
                 dx=x[i]-x[j]; dz=z[i]-z[j]; r2=dx*dx+dz*dz
                 if r2>=r2max: continue
                 q=math.sqrt(r2)/h; v=mass/rho[j]
@@ -36,8 +36,8 @@ def smooth(x,z,rho,kind,cell,cell_start,nx,nz,h,mass,alpha_d,E,phi,lo,hi,out):
         if kind[i]!=0: continue
         xa,xb,za,zb=cell_window(cell[i],nx,nz)
         sx=0.0; sz=0.0; sw=0.0; pmin=phi[i]
-        for rz in range(za,zb):
-            for j in range(cell_start[rz*nx+xa], cell_start[rz*nx+xb+1]):
+        for rx in range(xa, xb + 1):
+            for j in range(cell_start[rx * nz + za], cell_start[rx * nz + zb]):
                 if kind[j]!=0 or phi[j]<hi: continue
                 dx=x[i]-x[j]; dz=z[i]-z[j]; r2=dx*dx+dz*dz
                 if r2>=r2max: continue
