@@ -197,6 +197,16 @@ SCHEMA = Dict({
         "shepard_every": Num(0, 0, 10000, integer=True,
                              doc="Shepard density filter interval in steps (0: off, the "
                                  "default: density diffusion replaces it; the slides: 30)"),
+        "shifting": Num(0.0, 0.0, 20.0,
+                        doc="particle shifting coefficient A, delta r = -A h U dt grad C with "
+                            "U the largest fluid speed (0: off, the default; Sun et al. 2017: "
+                            "4); tangential only within 2h of the free surface "
+                            "(sph/core/shifting.py)"),
+        "shifting_surface_c": Num(0.9, 0.5, 1.0,
+                                  doc="kernel sum under which a fluid particle is a "
+                                      "free-surface particle for the shifting rule"),
+        "shifting_cap": Num(0.05, 0.0, 0.5, lo_open=True,
+                            doc="largest shift per step, in h"),
         "integrator": Str("kdk", choices=("kdk", "verlet"),
                           doc="kdk: kick-drift-kick leapfrog; verlet: Verlet with an Euler "
                               "step every sync_every steps (DualSPHysics)"),

@@ -30,6 +30,7 @@ from .core import kinds
 from .core.integrator import kdk_step, reflect_at_walls, verlet_step
 from .core.kernel import alpha_d
 from .core.neighbours import CELLS_PER_SUPPORT, Grid, compute_cells, counting_sort, gather_int, gather_rows
+from .core.shifting import apply_shift, concentration, shift_positions
 from .core.rates import (column_chunks, compute_rates, compute_rates_sym, equation_of_state,
                          shepard_filter, step_bounds)
 from .parts import build_parts
@@ -95,6 +96,10 @@ class Simulation:
         self.symmetric = ph["pair_pass"] == "symmetric"
         self.chunks = column_chunks(self.grid.nx)
         self._acc = np.zeros((n, 6)) if self.symmetric else None  # its sums, a row per particle
+        self.shifting = float(ph["shifting"])
+        self.shifting_surface_c = float(ph["shifting_surface_c"])
+        self.shifting_cap = float(ph["shifting_cap"])
+        self._shift = np.zeros((5, n)) if self.shifting > 0 else None
         self.integrator = ph["integrator"]
         self.sync_every = ph["shepard_every"] or ph["sync_every"]
         self.paddle_u = 0.0
@@ -199,6 +204,8 @@ class Simulation:
         Verlet integrator must take an Euler step."""
         S = self.S
         euler = False
+        if self.shifting > 0 and self.dt > 0:
+            self.shift()
         if self.shepard_every and self.step > 0 and self.step % self.shepard_every == 0:
             g, k = self.grid, self.k
             shepard_filter(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz,
@@ -211,6 +218,19 @@ class Simulation:
             euler = True
         self.eos()
         return euler
+
+    def shift(self):
+        """Particle shifting (sph/core/shifting.py), on the sorted particles."""
+        S, g, k, sh = self.S, self.grid, self.k, self._shift
+        fl = self.kind == kinds.FLUID
+        umax = float(np.sqrt((S[2][fl] ** 2 + S[3][fl] ** 2).max())) if fl.any() else 0.0
+        concentration(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz, k.h,
+                      k.mass, self.alpha_d, sh[0], sh[1], sh[2])
+        d = self.shifting * k.h * umax * self.dt
+        shift_positions(S[0], S[1], self.kind, self.cell, g.cell_start, g.nx, g.nz, k.h,
+                        sh[0], sh[1], sh[2], self.shifting_surface_c, d, self.shifting_cap,
+                        sh[3], sh[4])
+        apply_shift(S[0], S[1], sh[3], sh[4])
 
     def integrate(self, euler):
         """Stages 5-7: parts' hooks, rates, time step, update. Returns dt."""
