@@ -224,6 +224,11 @@ SCHEMA = Dict({
         "x1": Num(None, 0.0, 200.0, nullable=True, doc="fluid block end [m]; null: tank.length"),
         "depth": Num(0.3, 0.0, 50.0, lo_open=True,
                      doc="fluid block height = still water depth d [m]"),
+        "lattice": Str("uniform", ("uniform", "hydrostatic"),
+                       doc="initial fluid lattice: uniform (spacing dp, so the particles' "
+                           "number density is rho0/m while their density is hydrostatic) "
+                           "or hydrostatic (rows closer with depth, so that the number "
+                           "density is rho/m: the kernel sum is 1 at every depth)"),
     }),
     "run": Dict({
         "t_end": Num(1.0, 0.0, 1.0e5, lo_open=True, doc="simulated time [s]"),

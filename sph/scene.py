@@ -115,10 +115,34 @@ def build_tank(cfg, k: Constants, left_wall=True, bed_x0=None):
     return make(x, z, kinds.WALL, rho)
 
 
+def hydrostatic_lattice(x0, x1, d, k: Constants):
+    """Fluid block [x0, x1] x [0, d] whose particle number density matches the hydrostatic
+    density: round(d / dp) rows and columns dx = dp / s apart, s = mean rho_h / rho0 over
+    the depth (so the rows, spaced m / (rho_h dx), fill d exactly), row k at
+    R(z_k) = (k + 1/2) with R(z) = int_0^z rho_h dx / (rho0 dp^2) dz' scaled to R(d) = N.
+    On the uniform lattice the number density is rho0 / m everywhere, under the density
+    rho_h / m that the particles carry (1 % under it at the bed with c0 = 10 sqrt(g d))."""
+    dp = k.dp
+    zf = np.linspace(0.0, d, 4001)
+    rho = hydrostatic_density(zf, d, k) / k.rho0
+    cum = np.concatenate([[0.0], np.cumsum(0.5 * (rho[1:] + rho[:-1]) * np.diff(zf))])
+    s = cum[-1] / d
+    ncol = max(1, int(round((x1 - x0) * s / dp)))
+    nrow = max(1, int(round(d / dp)))
+    dx = (x1 - x0) / ncol
+    xs = x0 + (np.arange(ncol) + 0.5) * dx
+    zs = np.interp((np.arange(nrow) + 0.5) / nrow * cum[-1], cum, zf)
+    X, Z = np.meshgrid(xs, zs, indexing="ij")
+    return X.ravel(), Z.ravel()
+
+
 def build_fluid(cfg, k: Constants):
     f = cfg["fluid"]
     x1 = cfg["tank"]["length"] if f["x1"] is None else f["x1"]
-    x, z = lattice(f["x0"], x1, 0.0, f["depth"], k.dp)
+    if f["lattice"] == "hydrostatic":
+        x, z = hydrostatic_lattice(f["x0"], x1, f["depth"], k)
+    else:
+        x, z = lattice(f["x0"], x1, 0.0, f["depth"], k.dp)
     return make(x, z, kinds.FLUID, hydrostatic_density(z, f["depth"], k))
 
 
