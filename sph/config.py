@@ -197,16 +197,23 @@ SCHEMA = Dict({
         "shepard_every": Num(0, 0, 10000, integer=True,
                              doc="Shepard density filter interval in steps (0: off, the "
                                  "default: density diffusion replaces it; the slides: 30)"),
-        "shifting": Num(0.0, 0.0, 20.0,
-                        doc="particle shifting coefficient A, delta r = -A h U dt grad C with "
-                            "U the largest fluid speed (0: off, the default; Sun et al. 2017: "
-                            "4); tangential only within 2h of the free surface "
-                            "(sph/core/shifting.py)"),
-        "shifting_surface_c": Num(0.9, 0.5, 1.0,
-                                  doc="kernel sum under which a fluid particle is a "
-                                      "free-surface particle for the shifting rule"),
-        "shifting_cap": Num(0.05, 0.0, 0.5, lo_open=True,
-                            doc="largest shift per step, in h"),
+        "packing_surface_c": Num(0.9, 0.5, 1.0,
+                                 doc="kernel sum under which a fluid particle counts as at the "
+                                     "free surface for the packing relaxation"),
+        "packing_tau": Num(0.0, 0.0, 1.0e4,
+                           doc="relaxation time [s] of the interior density toward a uniform "
+                               "kernel sum C = sum_j (m / rho_j) W_ij (0: off, the default): "
+                               "rho_i *= 1 + (C_i - mean C) dt / tau where no particle within "
+                               "2h has C < physics.packing_surface_c; experimental (issue 4)"),
+        "packing_surface_tau": Num(0.0, 0.0, 1.0e4,
+                                   doc="relaxation time [s] near the free surface (0: off): "
+                                       "rho *= 1 + A dt / tau with A the mean C of the "
+                                       "particle's row below the local top in its x bin, "
+                                       "less that row's mean over the tank"),
+        "packing_surface_bin": Num(0.25, 0.01, 100.0,
+                                   doc="x bin of the near-surface packing relaxation [m]"),
+        "packing_every": Num(10, 1, 10000, integer=True,
+                             doc="steps between packing relaxations"),
         "integrator": Str("kdk", choices=("kdk", "verlet"),
                           doc="kdk: kick-drift-kick leapfrog; verlet: Verlet with an Euler "
                               "step every sync_every steps (DualSPHysics)"),

@@ -30,7 +30,7 @@ from .core import kinds
 from .core.integrator import kdk_step, reflect_at_walls, verlet_step
 from .core.kernel import alpha_d
 from .core.neighbours import CELLS_PER_SUPPORT, Grid, compute_cells, counting_sort, gather_int, gather_rows
-from .core.shifting import apply_shift, concentration, shift_positions
+from .core.packing import concentration, interior_flags
 from .core.rates import (column_chunks, compute_rates, compute_rates_sym, equation_of_state,
                          shepard_filter, step_bounds)
 from .parts import build_parts
@@ -96,10 +96,14 @@ class Simulation:
         self.symmetric = ph["pair_pass"] == "symmetric"
         self.chunks = column_chunks(self.grid.nx)
         self._acc = np.zeros((n, 6)) if self.symmetric else None  # its sums, a row per particle
-        self.shifting = float(ph["shifting"])
-        self.shifting_surface_c = float(ph["shifting_surface_c"])
-        self.shifting_cap = float(ph["shifting_cap"])
-        self._shift = np.zeros((5, n)) if self.shifting > 0 else None
+        self.packing_tau = float(ph["packing_tau"])
+        self.packing_every = int(ph["packing_every"])
+        self.packing_surface_tau = float(ph["packing_surface_tau"])
+        self.packing_surface_bin = float(ph["packing_surface_bin"])
+        self.packing_surface_c = float(ph["packing_surface_c"])
+        self._conc = np.zeros((3, n)) if self.packing_tau > 0 else None
+        self._flag = np.zeros(n, np.int32)
+        self._packing_dt = 0.0
         self.integrator = ph["integrator"]
         self.sync_every = ph["shepard_every"] or ph["sync_every"]
         self.paddle_u = 0.0
@@ -204,8 +208,12 @@ class Simulation:
         Verlet integrator must take an Euler step."""
         S = self.S
         euler = False
-        if self.shifting > 0 and self.dt > 0:
-            self.shift()
+        if self.packing_tau > 0:
+            self._packing_dt += self.dt
+            if self.step % self.packing_every == 0 and self._packing_dt > 0:
+                self.relax_packing(self._packing_dt)
+                self._packing_dt = 0.0
+                euler = True
         if self.shepard_every and self.step > 0 and self.step % self.shepard_every == 0:
             g, k = self.grid, self.k
             shepard_filter(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz,
@@ -219,18 +227,41 @@ class Simulation:
         self.eos()
         return euler
 
-    def shift(self):
-        """Particle shifting (sph/core/shifting.py), on the sorted particles."""
-        S, g, k, sh = self.S, self.grid, self.k, self._shift
-        fl = self.kind == kinds.FLUID
-        umax = float(np.sqrt((S[2][fl] ** 2 + S[3][fl] ** 2).max())) if fl.any() else 0.0
+    def relax_packing(self, elapsed):
+        """Interior density toward a uniform kernel sum (physics.packing_tau)."""
+        S, g, k, sh = self.S, self.grid, self.k, self._conc
         concentration(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz, k.h,
                       k.mass, self.alpha_d, sh[0], sh[1], sh[2])
-        d = self.shifting * k.h * umax * self.dt
-        shift_positions(S[0], S[1], self.kind, self.cell, g.cell_start, g.nx, g.nz, k.h,
-                        sh[0], sh[1], sh[2], self.shifting_surface_c, d, self.shifting_cap,
-                        sh[3], sh[4])
-        apply_shift(S[0], S[1], sh[3], sh[4])
+        interior_flags(S[0], S[1], self.kind, self.cell, g.cell_start, g.nx, g.nz, k.h, sh[0],
+                       self.packing_surface_c, self._flag)
+        sel = self._flag == 1
+        fac = np.ones(self.n)
+        if sel.any():
+            c = sh[0][sel]
+            fac[sel] = 1.0 + (c - c.mean()) * min(1.0, elapsed / self.packing_tau)
+        if self.packing_surface_tau > 0:
+            top = np.where((self.kind == kinds.FLUID) & ~sel)[0]
+            if top.size:
+                x, z, c = S[0][top], S[1][top], sh[0][top]
+                col = np.clip(np.floor((x - g.x0) / g.s).astype(np.int64), 0, g.nx - 1)
+                ztop = np.full(g.nx, -np.inf)
+                np.maximum.at(ztop, col, z)
+                band = np.minimum(np.floor((ztop[col] - z) / k.dp + 0.5).astype(np.int64), 15)
+                xb = np.maximum(np.floor((x - g.x0) / self.packing_surface_bin).astype(np.int64), 0)
+                nb = int(xb.max()) + 1
+                key = xb * 16 + band
+                cnt = np.bincount(key, minlength=nb * 16).astype(float)
+                sm = np.bincount(key, weights=c, minlength=nb * 16)
+                bc = np.bincount(band, minlength=16).astype(float)
+                bs = np.bincount(band, weights=c, minlength=16)
+                mean_bin = np.where(cnt >= 8, sm / np.maximum(cnt, 1), np.nan)
+                mean_band = bs / np.maximum(bc, 1)
+                a = mean_bin[key] - mean_band[band]
+                a = np.where(np.isfinite(a), a, 0.0)
+                fac[top] = 1.0 + a * min(1.0, elapsed / self.packing_surface_tau)
+        S[4] *= fac
+        if self.integrator == "kdk":
+            S[7] *= fac
 
     def integrate(self, euler):
         """Stages 5-7: parts' hooks, rates, time step, update. Returns dt."""

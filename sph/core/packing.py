@@ -1,0 +1,88 @@
+"""Packing relaxation (``physics.packing_tau`` > 0; off by default): the kernels behind
+``Simulation.relax_packing``.
+
+Why (issue 4, README "Currents"): continuity keeps rho_i - sum_j m W_ij of a particle
+constant only up to the density diffusion and the time integration; over tens of seconds
+the particles' packing drifts away from what their density says (dp = 0.02 m, 25 s: the
+kernel sum moved 4.6 kg/m^3 against the density with the diffusion off). The fluid that
+comes out of the inlet is packed differently from the fluid that was in the tank. The
+sum form of the pressure gradient then adds -2 (p_i / rho_i) grad C, with
+C = sum_j (m / rho_j) W_ij, a push that grows with the hydrostatic pressure: a horizontal
+gradient of C acts as a horizontal density gradient of 2 grad C. The current stratifies,
+the bed outlet withdraws the lower layer and the surface stops.
+
+``concentration`` gives C and grad C of every fluid particle (every kind counts in the sum).
+``interior_flags`` marks the fluid particles with no particle of C under a threshold within
+2h, that is, clear of the truncated kernels of the free surface.
+"""
+from __future__ import annotations
+
+import math
+
+from .._numba import njit_parallel, prange
+from .kernel import wendland_f, wendland_w
+from .neighbours import cell_window
+
+_FLUID = 0
+
+
+@njit_parallel
+def concentration(x, z, rho, kind, cell, cell_start, nx, nz, h, mass, alpha_d, c, gx, gz):
+    """Kernel sum C and its gradient for every fluid particle (C = 2 for the others)."""
+    n = x.shape[0]
+    r2max = 4.0 * h * h
+    inv_h = 1.0 / h
+    for i in prange(n):
+        if kind[i] != _FLUID:
+            c[i] = 2.0
+            gx[i] = 0.0
+            gz[i] = 0.0
+            continue
+        xa, xb, za, zb = cell_window(cell[i], nx, nz)
+        xi = x[i]
+        zi = z[i]
+        s = 0.0
+        sx = 0.0
+        sz = 0.0
+        for rx in range(xa, xb + 1):
+            for j in range(cell_start[rx * nz + za], cell_start[rx * nz + zb]):
+                dx = xi - x[j]
+                dz = zi - z[j]
+                r2 = dx * dx + dz * dz
+                if r2 >= r2max:
+                    continue
+                q = math.sqrt(r2) * inv_h
+                v = mass / rho[j]
+                s += v * wendland_w(q, alpha_d)
+                f = v * wendland_f(q, alpha_d, h)
+                sx += f * dx
+                sz += f * dz
+        c[i] = s
+        gx[i] = sx
+        gz[i] = sz
+
+
+@njit_parallel
+def interior_flags(x, z, kind, cell, cell_start, nx, nz, h, c, c_surface, flag):
+    """flag[i] = 1 for a fluid particle with no particle of kernel sum under c_surface within
+    2h (itself included), else 0."""
+    n = x.shape[0]
+    r2max = 4.0 * h * h
+    for i in prange(n):
+        flag[i] = 0
+        if kind[i] != _FLUID or c[i] < c_surface:
+            continue
+        ok = 1
+        xa, xb, za, zb = cell_window(cell[i], nx, nz)
+        for rx in range(xa, xb + 1):
+            for j in range(cell_start[rx * nz + za], cell_start[rx * nz + zb]):
+                if c[j] >= c_surface:
+                    continue
+                dx = x[i] - x[j]
+                dz = z[i] - z[j]
+                if dx * dx + dz * dz < r2max:
+                    ok = 0
+                    break
+            if ok == 0:
+                break
+        flag[i] = ok
