@@ -18,7 +18,7 @@ import numpy as np
 
 from ._numba import njit, njit_parallel, prange
 from .core.kernel import wendland_w
-from .core.neighbours import cell_window, point_cell
+from .core.neighbours import cell_window, column_slice, point_cell
 
 _FLUID = 0
 
@@ -30,7 +30,8 @@ def _fraction(px, pz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz, h, mas
     r2max = 4.0 * h * h
     s = 0.0
     for rx in range(xa, xb + 1):
-        for j in range(cell_start[rx * nz + za], cell_start[rx * nz + zb]):
+        j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+        for j in range(j0, j1):
             if kind[j] != _FLUID:
                 continue
             dx = px - x[j]
@@ -77,7 +78,8 @@ def sample_points(px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, n
         sp = 0.0
         s = 0.0
         for rx in range(xa, xb + 1):
-            for j in range(cell_start[rx * nz + za], cell_start[rx * nz + zb]):
+            j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+            for j in range(j0, j1):
                 if kind[j] != _FLUID:
                     continue
                 dx = px[k] - x[j]

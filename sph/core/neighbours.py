@@ -58,6 +58,14 @@ def cell_window(c, nx, nz):
 
 
 @njit(inline="always")
+def column_slice(cell_start, cx, za, zb, nz):
+    """Index range [j0, j1) of the particles in rows za..zb-1 of column cx: one contiguous
+    slice in column-major cell order. Every loop over a window goes through this, so that
+    the cell layout is written down here and in ``point_cell`` / ``cell_window`` only."""
+    return cell_start[cx * nz + za], cell_start[cx * nz + zb]
+
+
+@njit(inline="always")
 def point_cell(px, pz, x0, z0, inv_s, nx, nz):
     """Cell of the point (px, pz), clamped into the grid."""
     cx = min(max(int(math.floor((px - x0) * inv_s)), 0), nx - 1)
@@ -68,19 +76,8 @@ def point_cell(px, pz, x0, z0, inv_s, nx, nz):
 @njit_parallel
 def compute_cells(x, z, x0, z0, inv_s, nx, nz, cell):
     """Cell index of every particle, clamped into the grid."""
-    n = x.shape[0]
-    for i in prange(n):
-        cx = int(math.floor((x[i] - x0) * inv_s))
-        cz = int(math.floor((z[i] - z0) * inv_s))
-        if cx < 0:
-            cx = 0
-        elif cx >= nx:
-            cx = nx - 1
-        if cz < 0:
-            cz = 0
-        elif cz >= nz:
-            cz = nz - 1
-        cell[i] = cx * nz + cz
+    for i in prange(x.shape[0]):
+        cell[i] = point_cell(x[i], z[i], x0, z0, inv_s, nx, nz)
 
 
 @njit
@@ -138,8 +135,7 @@ def neighbour_lists(x, z, grid: Grid, radius):
     for k in range(n):
         xa, xb, za, zb = cell_window(cs[k], nx, nz)
         for rx in range(xa, xb + 1):
-            a = grid.cell_start[rx * nz + za]
-            b = grid.cell_start[rx * nz + zb]
+            a, b = column_slice(grid.cell_start, rx, za, zb, nz)
             for j in range(a, b):
                 if j != k and (xs[k] - xs[j]) ** 2 + (zs[k] - zs[j]) ** 2 < radius * radius:
                     out[perm[k]].add(int(perm[j]))

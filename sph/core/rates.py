@@ -21,7 +21,7 @@ import math
 
 from .._numba import njit, njit_parallel, prange
 from .kernel import wendland_f, wendland_w
-from .neighbours import CELLS_PER_SUPPORT, cell_window
+from .neighbours import CELLS_PER_SUPPORT, cell_window, column_slice
 
 # kinds as literals so that the jitted loops see compile-time constants
 _FLUID = 0
@@ -125,8 +125,7 @@ def compute_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx,
             smu = 0.0
             sdd = 0.0
             for rx in range(xa, xb + 1):
-                j0 = cell_start[rx * nz + za]
-                j1 = cell_start[rx * nz + zb]
+                j0, j1 = column_slice(cell_start, rx, za, zb, nz)
                 for j in range(j0, j1):
                     dx = xi - x[j]
                     dz = zi - z[j]
@@ -170,8 +169,7 @@ def compute_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx,
         elif ki == _WALL or ki == _PADDLE:
             sdr = 0.0
             for rx in range(xa, xb + 1):
-                j0 = cell_start[rx * nz + za]
-                j1 = cell_start[rx * nz + zb]
+                j0, j1 = column_slice(cell_start, rx, za, zb, nz)
                 for j in range(j0, j1):
                     kj = kind[j]
                     if kj == _WALL or kj == _PADDLE or kj == 5:
@@ -217,7 +215,8 @@ def shepard_filter(x, z, rho, kind, cell, cell_start, nx, nz, h, alpha_d, out):
         num = 0.0
         den = 0.0
         for rx in range(xa, xb + 1):
-            for j in range(cell_start[rx * nz + za], cell_start[rx * nz + zb]):
+            j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+            for j in range(j0, j1):
                 dx = x[i] - x[j]
                 dz = z[i] - z[j]
                 r2 = dx * dx + dz * dz
@@ -293,11 +292,10 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
         for cc in prange((nch - phase + 1) // 2):
             ch = 2 * cc + phase
             for cx in range(chunks[ch], chunks[ch + 1]):
-                xr = min(cx + CELLS_PER_SUPPORT, nx - 1)     # last column of the half window
                 for cz in range(nz):
                     c = cx * nz + cz
-                    za = max(cz - CELLS_PER_SUPPORT, 0)
-                    zb = min(cz + CELLS_PER_SUPPORT, nz - 1)   # last row of the window
+                    # xr: last column of the half window; rows za..zb-1
+                    _, xr, za, zb = cell_window(c, nx, nz)
                     for i in range(cell_start[c], cell_start[c + 1]):
                         ki = kind[i]
                         fi = ki == _FLUID
@@ -324,11 +322,9 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
                         sxw = 0.0
                         smu = 0.0
                         for rx in range(cx, xr + 1):
+                            j0, j1 = column_slice(cell_start, rx, za, zb, nz)
                             if rx == cx:
                                 j0 = i + 1
-                            else:
-                                j0 = cell_start[rx * nz + za]
-                            j1 = cell_start[rx * nz + zb + 1]
                             for j in range(j0, j1):
                                 dx = xi - x[j]
                                 dz = zi - z[j]
