@@ -204,7 +204,8 @@ SCHEMA = Dict({
                            doc="relaxation time [s] of the interior density toward a uniform "
                                "kernel sum C = sum_j (m / rho_j) W_ij (0: off, the default): "
                                "rho_i *= 1 + (C_i - mean C) dt / tau where no particle within "
-                               "2h has C < physics.packing_surface_c; experimental (issue 4)"),
+                               "2h has C < physics.packing_surface_c (README 'Currents': it "
+                               "keeps the current from stratifying)"),
         "packing_surface_tau": Num(0.0, 0.0, 1.0e4,
                                    doc="relaxation time [s] near the free surface (0: off): "
                                        "rho *= 1 + A dt / tau with A the mean C of the "

@@ -101,7 +101,8 @@ class Simulation:
         self.packing_surface_tau = float(ph["packing_surface_tau"])
         self.packing_surface_bin = float(ph["packing_surface_bin"])
         self.packing_surface_c = float(ph["packing_surface_c"])
-        self._conc = np.zeros((3, n)) if self.packing_tau > 0 else None
+        self.packing = self.packing_tau > 0 or self.packing_surface_tau > 0
+        self._conc = np.zeros(n) if self.packing else None
         self._flag = np.zeros(n, np.int32)
         self._packing_dt = 0.0
         self.integrator = ph["integrator"]
@@ -208,7 +209,7 @@ class Simulation:
         Verlet integrator must take an Euler step."""
         S = self.S
         euler = False
-        if self.packing_tau > 0:
+        if self.packing:
             self._packing_dt += self.dt
             if self.step % self.packing_every == 0 and self._packing_dt > 0:
                 self.relax_packing(self._packing_dt)
@@ -228,21 +229,33 @@ class Simulation:
         return euler
 
     def relax_packing(self, elapsed):
-        """Interior density toward a uniform kernel sum (physics.packing_tau)."""
+        """Packing relaxation over the last ``elapsed`` seconds (sph/core/packing.py).
+
+        Interior fluid (no particle with C < physics.packing_surface_c within 2h):
+        rho_i *= 1 + (C_i - mean C) elapsed / packing_tau, the mean over the interior fluid.
+        A particle packed closer than its density says (C_i above the mean) gains density,
+        hence pressure, and spreads; the mean density is left as it is.
+
+        Near the surface, where C is truncated and depends on the depth below the local top,
+        the fluid is sorted into rows by its depth below the highest fluid particle of its
+        cell column (rows dp apart) and into x bins of physics.packing_surface_bin: rho_i *=
+        1 + (mean C of its row in its bin - mean C of its row over the tank) elapsed /
+        packing_surface_tau, for bins holding at least 8 particles of the row. Only the
+        along-tank trend of C is taken out there, not the particle-to-particle scatter."""
         S, g, k, sh = self.S, self.grid, self.k, self._conc
         concentration(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz, k.h,
-                      k.mass, self.alpha_d, sh[0], sh[1], sh[2])
-        interior_flags(S[0], S[1], self.kind, self.cell, g.cell_start, g.nx, g.nz, k.h, sh[0],
+                      k.mass, self.alpha_d, sh)
+        interior_flags(S[0], S[1], self.kind, self.cell, g.cell_start, g.nx, g.nz, k.h, sh,
                        self.packing_surface_c, self._flag)
         sel = self._flag == 1
         fac = np.ones(self.n)
-        if sel.any():
-            c = sh[0][sel]
+        if self.packing_tau > 0 and sel.any():
+            c = sh[sel]
             fac[sel] = 1.0 + (c - c.mean()) * min(1.0, elapsed / self.packing_tau)
         if self.packing_surface_tau > 0:
             top = np.where((self.kind == kinds.FLUID) & ~sel)[0]
             if top.size:
-                x, z, c = S[0][top], S[1][top], sh[0][top]
+                x, z, c = S[0][top], S[1][top], sh[top]
                 col = np.clip(np.floor((x - g.x0) / g.s).astype(np.int64), 0, g.nx - 1)
                 ztop = np.full(g.nx, -np.inf)
                 np.maximum.at(ztop, col, z)

@@ -27,6 +27,13 @@ physics:
   alpha: 0.003
   wall_viscosity: 0.0
   eps: 0.0
+  # packing relaxation (README "Currents", "Why the current stratified"): without it the
+  # inlet's fluid and the tank's fluid are packed differently, the sum form turns that into
+  # a horizontal density gradient, and the current stratifies under a still surface layer
+  # (current_alone, dp = 0.02 m, profile NRMSE over 28-32 s: 45.8 % without, 11.4 % with;
+  # wave_alone, dp = 0.02 m, 20 s: H at 3L -2.86 % without, -2.62 % with)
+  packing_tau: 1.0
+  packing_surface_tau: 1.0
 
 tank:
   length: 9.7
@@ -34,6 +41,8 @@ tank:
 
 fluid:
   depth: 0.30
+  # rows closer with depth, so that the initial fluid is packed as its hydrostatic density says
+  lattice: hydrostatic
 
 run:
   t_end: 20.0

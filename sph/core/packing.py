@@ -11,7 +11,7 @@ C = sum_j (m / rho_j) W_ij, a push that grows with the hydrostatic pressure: a h
 gradient of C acts as a horizontal density gradient of 2 grad C. The current stratifies,
 the bed outlet withdraws the lower layer and the surface stops.
 
-``concentration`` gives C and grad C of every fluid particle (every kind counts in the sum).
+``concentration`` gives C of every fluid particle (every kind counts in the sum).
 ``interior_flags`` marks the fluid particles with no particle of C under a threshold within
 2h, that is, clear of the truncated kernels of the free surface.
 """
@@ -20,46 +20,37 @@ from __future__ import annotations
 import math
 
 from .._numba import njit_parallel, prange
-from .kernel import wendland_f, wendland_w
-from .neighbours import cell_window
+from .kernel import wendland_w
+from .neighbours import cell_window, column_slice
 
 _FLUID = 0
 
 
 @njit_parallel
-def concentration(x, z, rho, kind, cell, cell_start, nx, nz, h, mass, alpha_d, c, gx, gz):
-    """Kernel sum C and its gradient for every fluid particle (C = 2 for the others)."""
+def concentration(x, z, rho, kind, cell, cell_start, nx, nz, h, mass, alpha_d, c):
+    """Kernel sum C = sum_j (m / rho_j) W_ij of every fluid particle, self included (C = 2
+    for the other kinds, which are never relaxed)."""
     n = x.shape[0]
     r2max = 4.0 * h * h
     inv_h = 1.0 / h
     for i in prange(n):
         if kind[i] != _FLUID:
             c[i] = 2.0
-            gx[i] = 0.0
-            gz[i] = 0.0
             continue
         xa, xb, za, zb = cell_window(cell[i], nx, nz)
         xi = x[i]
         zi = z[i]
         s = 0.0
-        sx = 0.0
-        sz = 0.0
         for rx in range(xa, xb + 1):
-            for j in range(cell_start[rx * nz + za], cell_start[rx * nz + zb]):
+            j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+            for j in range(j0, j1):
                 dx = xi - x[j]
                 dz = zi - z[j]
                 r2 = dx * dx + dz * dz
                 if r2 >= r2max:
                     continue
-                q = math.sqrt(r2) * inv_h
-                v = mass / rho[j]
-                s += v * wendland_w(q, alpha_d)
-                f = v * wendland_f(q, alpha_d, h)
-                sx += f * dx
-                sz += f * dz
-        c[i] = s
-        gx[i] = sx
-        gz[i] = sz
+                s += wendland_w(math.sqrt(r2) * inv_h, alpha_d) / rho[j]
+        c[i] = mass * s
 
 
 @njit_parallel
@@ -75,7 +66,8 @@ def interior_flags(x, z, kind, cell, cell_start, nx, nz, h, c, c_surface, flag):
         ok = 1
         xa, xb, za, zb = cell_window(cell[i], nx, nz)
         for rx in range(xa, xb + 1):
-            for j in range(cell_start[rx * nz + za], cell_start[rx * nz + zb]):
+            j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+            for j in range(j0, j1):
                 if c[j] >= c_surface:
                     continue
                 dx = x[i] - x[j]
