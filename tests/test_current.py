@@ -10,6 +10,7 @@ import json
 import numpy as np
 import pytest
 import xarray as xr
+from scipy.spatial import cKDTree
 
 from sph.cli import main
 from sph.config import ConfigError, load_scene
@@ -47,9 +48,10 @@ def test_layout_follows_the_sign_of_U(U):
     # ... and the bottom rows, half a spacing above, line up after the map (the channels
     # lean in opposite directions, so the rows are one spacing apart in x there)
     assert np.allclose(row_o - cur.shift + 2 * cur.lam_out * 0.01, row_i)
-    # no wall particle left inside a channel; none overlaps another particle
-    pts = np.round(np.c_[sim.x, sim.z] / 0.02 - 0.5).astype(int)
-    assert len({tuple(p) for p in pts}) == sim.n
+    # no wall particle left inside a channel; none overlaps another particle (the scene's
+    # hydrostatic lattice puts the fluid rows up to 1 % closer than dp near the bed)
+    dmin, _ = cKDTree(np.c_[sim.x, sim.z]).query(np.c_[sim.x, sim.z], k=2)
+    assert dmin[:, 1].min() > 0.95 * 0.02
 
 
 @pytest.mark.parametrize("key,value,words", [

@@ -5,7 +5,7 @@ a uniform kernel sum C = sum_j (m / rho_j) W_ij with the right sign, keep the in
 density, and act near the surface only on the along-tank trend of each row. Then a coarse
 current-alone run whose surface must keep moving: without the relaxation and the hydrostatic
 lattice the same run (dp = 0.04 m, 24 s) had u(z = 0.27 m) / u(z = 0.03 m) = 0.22 over
-16-20 s and 0.01 over 20-24 s (0.11 over 16-24 s), with it 0.69 and 0.71.
+16-20 s and 0.01 over 20-24 s (0.11 over 16-24 s); with it 0.64 and 0.71 (0.67).
 """
 import json
 
