@@ -450,7 +450,11 @@ def load_checkpoint(path: Path):
         d = pickle.load(fh)
     if d.get("format") != 1:
         raise SimulationError(f"{path}: not a checkpoint of this version")
-    return d["sim"], d["recorder"]
+    sim = d["sim"]
+    if not hasattr(sim, "packing"):  # written before the packing relaxation existed (off)
+        sim.packing = False
+        sim.packing_tau = sim.packing_surface_tau = 0.0
+    return sim, d["recorder"]
 
 
 def run(sim: Simulation, t_end: float, recorder: Recorder, progress_every=10.0,
