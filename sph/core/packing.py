@@ -17,11 +17,9 @@ the bed outlet withdraws the lower layer and the surface stops.
 """
 from __future__ import annotations
 
-import math
-
 from .._numba import njit_parallel, prange
-from .kernel import wendland_w
 from .neighbours import cell_window, column_slice
+from .rates import kernel_sums
 
 _FLUID = 0
 
@@ -30,27 +28,11 @@ _FLUID = 0
 def concentration(x, z, rho, kind, cell, cell_start, nx, nz, h, mass, alpha_d, c):
     """Kernel sum C = sum_j (m / rho_j) W_ij of every fluid particle, self included (C = 2
     for the other kinds, which are never relaxed)."""
-    n = x.shape[0]
-    r2max = 4.0 * h * h
-    inv_h = 1.0 / h
-    for i in prange(n):
+    for i in prange(x.shape[0]):
         if kind[i] != _FLUID:
             c[i] = 2.0
             continue
-        xa, xb, za, zb = cell_window(cell[i], nx, nz)
-        xi = x[i]
-        zi = z[i]
-        s = 0.0
-        for rx in range(xa, xb + 1):
-            j0, j1 = column_slice(cell_start, rx, za, zb, nz)
-            for j in range(j0, j1):
-                dx = xi - x[j]
-                dz = zi - z[j]
-                r2 = dx * dx + dz * dz
-                if r2 >= r2max:
-                    continue
-                s += wendland_w(math.sqrt(r2) * inv_h, alpha_d) / rho[j]
-        c[i] = mass * s
+        c[i] = mass * kernel_sums(i, x, z, rho, cell, cell_start, nx, nz, h, alpha_d)[1]
 
 
 @njit_parallel

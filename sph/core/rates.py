@@ -199,6 +199,28 @@ def compute_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx,
             mu_max[i] = 0.0
 
 
+@njit(inline="always")
+def kernel_sums(i, x, z, rho, cell, cell_start, nx, nz, h, alpha_d):
+    """sum_j W_ij and sum_j W_ij / rho_j over every neighbour of particle i, self included
+    [1/m^2, m/kg]: the Shepard filter's numerator and denominator; times the particle mass,
+    the second is the kernel sum C of the packing relaxation (core/packing.py)."""
+    r2max = 4.0 * h * h
+    xa, xb, za, zb = cell_window(cell[i], nx, nz)
+    num = 0.0
+    den = 0.0
+    for rx in range(xa, xb + 1):
+        j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+        for j in range(j0, j1):
+            dx = x[i] - x[j]
+            dz = z[i] - z[j]
+            r2 = dx * dx + dz * dz
+            if r2 < r2max:
+                wk = wendland_w(math.sqrt(r2) / h, alpha_d)
+                num += wk
+                den += wk / rho[j]
+    return num, den
+
+
 @njit_parallel
 def shepard_filter(x, z, rho, kind, cell, cell_start, nx, nz, h, alpha_d, out):
     """Shepard-filtered density of fluid particles into ``out`` (others copied).
@@ -206,24 +228,11 @@ def shepard_filter(x, z, rho, kind, cell, cell_start, nx, nz, h, alpha_d, out):
     rho_i = sum_j W_ij / sum_j W_ij / rho_j over all neighbours, self included (equal masses).
     """
     n = x.shape[0]
-    r2max = 4.0 * h * h
     for i in prange(n):
         if kind[i] != _FLUID:
             out[i] = rho[i]
             continue
-        xa, xb, za, zb = cell_window(cell[i], nx, nz)
-        num = 0.0
-        den = 0.0
-        for rx in range(xa, xb + 1):
-            j0, j1 = column_slice(cell_start, rx, za, zb, nz)
-            for j in range(j0, j1):
-                dx = x[i] - x[j]
-                dz = z[i] - z[j]
-                r2 = dx * dx + dz * dz
-                if r2 < r2max:
-                    wk = wendland_w(math.sqrt(r2) / h, alpha_d)
-                    num += wk
-                    den += wk / rho[j]
+        num, den = kernel_sums(i, x, z, rho, cell, cell_start, nx, nz, h, alpha_d)
         out[i] = num / den
 
 
