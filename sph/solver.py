@@ -103,7 +103,7 @@ class Simulation:
         self.packing_surface_c = float(ph["packing_surface_c"])
         self.packing = self.packing_tau > 0 or self.packing_surface_tau > 0
         self._conc = np.zeros(n) if self.packing else None
-        self._flag = np.zeros(n, np.int32)
+        self._flag = np.zeros(n, np.int32) if self.packing else None
         self._packing_dt = 0.0
         self.integrator = ph["integrator"]
         self.sync_every = ph["shepard_every"] or ph["sync_every"]
@@ -234,7 +234,8 @@ class Simulation:
         Interior fluid (no particle with C < physics.packing_surface_c within 2h):
         rho_i *= 1 + (C_i - mean C) elapsed / packing_tau, the mean over the interior fluid.
         A particle packed closer than its density says (C_i above the mean) gains density,
-        hence pressure, and spreads; the mean density is left as it is.
+        hence pressure, and spreads; the relative changes average to zero over these
+        particles.
 
         Near the surface, where C is truncated and depends on the depth below the local top,
         the fluid is sorted into rows by its depth below the highest fluid particle of its
@@ -273,8 +274,8 @@ class Simulation:
                 a = np.where(np.isfinite(a), a, 0.0)
                 fac[top] = 1.0 + a * min(1.0, elapsed / self.packing_surface_tau)
         S[4] *= fac
-        if self.integrator == "kdk":
-            S[7] *= fac
+        S[7] *= fac  # the kdk half-step density; Verlet's previous one (advance then takes
+        #              an Euler step, which starts from S[4])
 
     def integrate(self, euler):
         """Stages 5-7: parts' hooks, rates, time step, update. Returns dt."""
