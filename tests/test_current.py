@@ -138,3 +138,50 @@ def test_opposing_layout_drives_the_current_upstream(tmp_path):
     moving = ds["current_n_fluid"] + ds["current_n_inlet"] + ds["current_n_outlet"]
     assert float(moving.max()) == float(moving.min())
     assert ds["current_recycled"].values[-1] > 0
+
+
+def _current(sim):
+    return next(p for p in sim.parts if type(p).__name__ == "Current")
+
+
+def test_ramp_is_linear_to_t0_and_t0_is_what_the_key_says():
+    k_slides = _current(build(**{"parts.current.ramp": "slides"}))
+    # the slides' t0 = (|U| / D) (c0 / g)^2 with c0 = 10 sqrt(g d) (DESIGN 3.5: 0.82 s)
+    assert k_slides.t0 == pytest.approx(0.08 / 0.3 * (10 * np.sqrt(9.81 * 0.3) / 9.81) ** 2,
+                                        rel=1e-9)
+    k_seiche = _current(build(**{"parts.current.ramp": "seiche"}))
+    assert k_seiche.t0 == pytest.approx(2 * 9.7 / np.sqrt(9.81 * 0.3), rel=1e-9)  # 11.31 s
+    k_fixed = _current(build(**{"parts.current.ramp": "seiche", "parts.current.ramp_time": 3.0}))
+    assert k_fixed.t0 == 3.0
+    for part in (k_slides, k_seiche, k_fixed):
+        t0 = part.t0
+        for f in (0.1, 0.5, 0.9):
+            zeta, ux, wz = part.velocities(f * t0)
+            assert zeta == pytest.approx(f)
+            assert np.hypot(ux, wz) == pytest.approx(f * part.Uc)
+        for t in (t0, 1.5 * t0, 10 * t0):
+            assert part.velocities(t)[0] == 1.0
+
+
+@pytest.mark.parametrize("lid", [True, False])
+def test_rigid_lid_holds_the_top_rows_during_the_ramp_only(lid):
+    sim = build(**{"resolution.dp": 0.04, "parts.current.ramp_time": 0.05,
+                   "parts.current.rigid_lid": lid})
+    cur = _current(sim)
+    z_lid = 0.30 - cur.c["lid_layers"] * 0.04
+    held, after = [], []
+    while sim.t < 0.3:
+        sim.sort()
+        euler = sim.advance()
+        t_before = sim.t
+        sim.integrate(euler)
+        top = (sim.kind == kinds.FLUID) & (sim.z > z_lid)
+        w_top = float(np.max(np.abs(sim.w[top])))
+        (held if t_before + sim.dt <= cur.t0 else after).append(w_top)
+    assert held and after
+    if lid:
+        assert max(held) == 0.0          # held exactly while t <= t0
+    else:
+        assert max(held) > 0.0
+    assert max(after) > 0.0              # and let go after it
+

@@ -35,13 +35,15 @@ def harmonic_fit(t, y, omega, n_harm=2):
 
 
 def window(T, x, d, U=0.0, t_end=None, ramp_periods=2.0, settle_periods=3.0, g=9.81,
-           periods=None):
-    """Steady window [t0, t1] at gauge x: after the ramp, the wave front's arrival at the
-    group velocity and ``settle_periods`` more; an integer number of periods up to t_end."""
+           periods=None, t_ready=0.0):
+    """Steady window [t0, t1] at gauge x: after the paddle's ramp and the current's
+    (``t_ready``: the current generator's t0), the travel time to x at the group velocity and
+    ``settle_periods`` more; an integer number of periods up to t_end. The waves then seen at
+    x left the paddle after the current stopped changing."""
     omega = 2 * math.pi / T
     k = theory.wavenumber(omega, d, U, g)
     cg = theory.group_velocity_relative(k, d, g) + U
-    t0 = ramp_periods * T + x / cg + settle_periods * T
+    t0 = max(ramp_periods * T, t_ready) + x / cg + settle_periods * T
     if t_end is None:
         t_end = t0 + (periods or 10) * T
     n = int(math.floor((t_end - t0) / T + 1e-9))
@@ -58,11 +60,13 @@ def gauge_harmonics(ds, T, d, U=0.0, ramp_periods=2.0, settle_periods=3.0, g=9.8
     omega = 2 * math.pi / T
     t = ds["time"].values
     t_end = float(t[-1])
+    t_ready = float(ds.attrs.get("current_t0", 0.0))
     rows = []
     for i, gid in enumerate(ds["gauge"].values):
         x = float(ds["gauge_x"].values[i])
         try:
-            t0, t1 = window(T, x, d, U, t_end, ramp_periods, settle_periods, g)
+            t0, t1 = window(T, x, d, U, t_end, ramp_periods, settle_periods, g,
+                            t_ready=t_ready)
         except ValueError:
             rows.append({"gauge": str(gid), "x": x, "t0": np.nan, "t1": np.nan,
                          "mean": np.nan, "H1": np.nan, "phase1": np.nan, "H2": np.nan,
@@ -199,7 +203,9 @@ def incident_envelope(ds, H, T, d, U=0.0, array=("g_3L", "g_3L+L/10", "g_3L+L/4"
     t = ds["time"].values
     ids = list(map(str, ds["gauge"].values))
     x0 = float(ds["gauge_x"].values[ids.index(array[0])])
-    t_start = t_from if t_from is not None else window(T, x0, d, U, float(t[-1]))[0]
+    t_start = t_from if t_from is not None else window(T, x0, d, U, float(t[-1]),
+                                                          t_ready=float(ds.attrs.get(
+                                                              "current_t0", 0.0)))[0]
     out = []
     ts = t_start
     while ts + periods * T <= t[-1] + 1e-9:

@@ -12,7 +12,9 @@ Buffer particles fill the channels ``n_b`` lattice rows deep. They carry the imp
     inlet:  (s cos theta, +sin theta) |U_c| zeta,   outlet: (s cos theta, -sin theta) |U_c| zeta
 and hydrostatic pressure p = rho0 g (d - z) (density from the inverse Tait EOS). With the flux
 correction, U_c = U d / (n_col dp sin theta): the discrete flux n_col dp U_c sin theta is U d.
-Ramp: zeta = t / t0 for t <= t0, t0 = (|U| / D) (c0 / g)^2 unless ``ramp_time`` is given.
+Ramp: zeta = t / t0 for t <= t0, t0 = (|U| / D) (c0 / g)^2 (``ramp: slides``) or one
+long-wave sloshing period of the tank, 2 L_tank / sqrt(g d) (``ramp: seiche``, which leaves no
+seiche behind: ``seiche_period``), unless ``ramp_time`` is given.
 
 Recycling, reading (b) of DESIGN 3.5: real particles in both buffers; an outlet buffer
 particle that leaves the buffer's bottom (z < -n_b dp) is moved to the inlet buffer's bottom
@@ -39,7 +41,7 @@ import numpy as np
 
 from .. import theory
 from .._numba import njit
-from ..config import Bool, ConfigError, Dict, Num
+from ..config import Bool, ConfigError, Dict, Num, Str
 from ..core import kinds
 from ..scene import Particles, hydrostatic_density
 from . import Part, register
@@ -53,12 +55,27 @@ SCHEMA = Dict({
     "x_downstream": Num(4.8, 0.0, 200.0, doc="left edge of the opening further from the "
                                              "paddle [m]"),
     "n_b": Num(8, 1, 40, integer=True, doc="buffer depth in lattice rows (>= 2h/dp)"),
+    "ramp": Str("slides", choices=("slides", "seiche"),
+                doc="start-up ramp length t0 when ramp_time is null. slides: "
+                    "(|U|/D)(c0/g)^2; seiche: one long-wave sloshing period of the tank, "
+                    "2 tank.length / sqrt(g d): a linear ramp that long leaves no seiche "
+                    "behind (use with rigid_lid false; README \"Currents\")"),
     "ramp_time": Num(None, 0.0, 100.0, nullable=True,
-                     doc="start-up ramp t0 [s]; null: (|U|/D)(c0/g)^2"),
+                     doc="start-up ramp t0 [s]; null: as parts.current.ramp says"),
     "rigid_lid": Bool(True, doc="hold w = 0 in the top lid_layers during the ramp"),
     "lid_layers": Num(3, 1, 20, integer=True, doc="rigid lid thickness in dp"),
     "flux_correction": Bool(True, doc="U_c = U d / (n_col dp sin theta) (else U d / D)"),
 }, optional=True, doc="current generator: inclined inlet/outlet channels under the bed")
+
+
+def seiche_period(length, depth, g=9.81):
+    """Fundamental long-wave sloshing period of a closed tank, 2 length / sqrt(g depth).
+
+    The inlet and outlet force the tank's long-wave modes through the flux q(t) = U d zeta(t):
+    mode n obeys a_n'' + omega_n^2 a_n = S_n q'(t). A linear ramp of length t0 leaves each mode
+    ringing with amplitude proportional to |sin(omega_n t0 / 2)| / (omega_n t0 / 2); with
+    omega_n = n omega_1 (long waves) and t0 = 2 pi / omega_1 every mode is left at rest."""
+    return 2.0 * length / math.sqrt(g * depth)
 
 
 @njit(cache=True)
@@ -241,8 +258,12 @@ class Current(Part):
             self.Uc = abs(U) * d / (n_col * dp * math.sin(th))
         else:
             self.Uc = abs(U) * d / c["D"]
-        self.t0 = c["ramp_time"] if c["ramp_time"] is not None else \
-            abs(U) / c["D"] * (k.c0 / k.g) ** 2
+        if c["ramp_time"] is not None:
+            self.t0 = c["ramp_time"]
+        elif c["ramp"] == "seiche":
+            self.t0 = seiche_period(L, d, k.g)
+        else:
+            self.t0 = abs(U) / c["D"] * (k.c0 / k.g) ** 2
         self.zeta = 0.0
         self.counts = np.zeros(4, np.int64)  # released, absorbed, recycled, pushed back
         ext = 1.0 * dp
