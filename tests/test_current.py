@@ -185,3 +185,42 @@ def test_rigid_lid_holds_the_top_rows_during_the_ramp_only(lid):
         assert max(held) > 0.0
     assert max(after) > 0.0              # and let go after it
 
+
+
+def _seiche_mm(ds, a, b, gauge="g_0.5m"):
+    """Standard deviation over [a, b] of the 1 s running mean of eta at the paddle end
+    (the first sloshing mode's antinode) [mm]."""
+    t = ds["time"].values
+    y = ds["eta"].sel(gauge=gauge).values
+    k = int(round(1.0 / (t[1] - t[0])))
+    ym = np.convolve(y, np.ones(k) / k, mode="same")
+    m = (t >= a) & (t <= b)
+    return 1e3 * float(np.std(ym[m]))
+
+
+@pytest.fixture(scope="module")
+def lidless_starts(tmp_path_factory):
+    out = {}
+    for ramp in ("slides", "seiche"):
+        d = tmp_path_factory.mktemp(f"lidless_{ramp}")
+        rc = main(["run", SCENE, "--out", str(d), "--dp", "0.04", "--t-end", "24",
+                   "--threads", "2", "--checkpoint-every", "0",
+                   "--set", "parts.current.rigid_lid=false",
+                   "--set", f"parts.current.ramp={ramp}"])
+        assert rc == 0
+        out[ramp] = xr.open_dataset(d / "probes.nc")
+    return out
+
+
+def test_seiche_ramp_leaves_less_sloshing_than_the_slides_ramp(lidless_starts):
+    """Without the lid the slides' 0.82 s ramp is an impulsive start for the 11 s sloshing
+    mode; a linear ramp one sloshing period long leaves it (nearly) at rest."""
+    slides, seiche = lidless_starts["slides"], lidless_starts["seiche"]
+    assert seiche.attrs["current_t0"] == pytest.approx(11.31, abs=0.01)
+    a, b = 12.0, 24.0
+    s_slides, s_seiche = _seiche_mm(slides, a, b), _seiche_mm(seiche, a, b)
+    assert s_seiche < 0.5 * s_slides, (s_seiche, s_slides)
+    # and the current it leaves is the one asked for
+    late = seiche.sel(time=slice(16.0, 24.0))
+    ids = [str(p) for p in seiche["probe"].values if str(p).startswith("u_z")]
+    assert late["u"].sel(probe=ids).mean().item() == pytest.approx(0.08, rel=0.1)
