@@ -67,3 +67,28 @@ def test_first_order_high_pass_makes_the_slow_loop_grow(dp):
     # the scheme before 2026-12-15: loop gain 1.03 (dp 0.02) and 1.39 (dp 0.01)
     x = _quiet_paddle(dp, "first_order")
     assert np.max(np.abs(x[len(x) // 2:])) > 0.03    # a 5 mm kick grows past 30 mm
+
+
+def test_trend_corrected_period_mean_follows_a_ramp_without_lag():
+    rng = np.random.default_rng(11)
+    w = 2 * math.pi
+    m1, m2 = PeriodMean(1.0), PeriodMean(2.0)
+    t, errs = 0.0, []
+    while t < 8.0:
+        y = 0.3 + 0.01 * t + 0.02 * math.cos(w * t + 0.4) + 0.005 * math.sin(2 * w * t)
+        v = 2 * m1.value(t, y) - m2.value(t, y)
+        if t > 2.0:
+            errs.append(v - (0.3 + 0.01 * t))             # no lag on a linear trend
+        m1.add(t, y)
+        m2.add(t, y)
+        t += rng.uniform(2e-4, 3e-3)
+    assert max(abs(e) for e in errs) < 1e-6
+
+
+@pytest.mark.parametrize("dp", [0.02, 0.01])
+def test_trend_filter_returns_a_displaced_paddle_to_rest(dp):
+    x = _quiet_paddle(dp, "period_trend")
+    n = len(x)
+    assert np.max(np.abs(x)) < 0.006
+    assert np.max(np.abs(x[n // 2:])) < 1e-4
+

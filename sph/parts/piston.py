@@ -25,6 +25,12 @@ paddle position is written to probes.nc (``paddle_x_mean``).
   period (default): the running mean over exactly the last wave period. It passes the wave
       (the mean of a harmonic of omega over one period is zero) and follows a slow change
       with a lag of T/2.
+  period_trend: 2 m_T - m_2T, with m_T and m_2T the running means over the last one and
+      two periods. Both pass no harmonic of omega, and on a linear trend a + b t the pair
+      gives a + b t exactly, where m_T alone gives a + b (t - T/2). Without the lag a slow
+      change of the level at the paddle (the set-down a current's start-up leaves near an
+      opening) no longer leaks into 2 eta - eta_w as b T / 2, which the gain turns into a
+      slow paddle velocity.
   first_order: first-order low-passes, over ``highpass_periods`` T for the D_ev term, over
       ``gauge_mean_periods`` T for the gauge and over tau_d for Xbar (the scheme before
       2026-12-15). A slow ramp X' then gives a high-passed offset X' tau_hp, fed back as the
@@ -58,9 +64,10 @@ SCHEMA = Dict({
                       doc="active absorption law"),
     "gauge_offset_dp": Num(3.0, 1.0, 10.0, doc="paddle gauge distance from the face, in dp"),
     "evanescent_terms": Num(20, 1, 200, integer=True, doc="terms of the evanescent sum"),
-    "slow_filter": Str("period", choices=("period", "first_order"),
+    "slow_filter": Str("period", choices=("period", "period_trend", "first_order"),
                        doc="how the slow part of X_w and eta_w is taken: the running mean "
-                           "over one period, or first-order low-passes (the keys below)"),
+                           "over one period; that with its lag taken out (2 m_T - m_2T, exact "
+                           "on a linear trend); or first-order low-passes (the keys below)"),
     "highpass_periods": Num(2.5, 0.5, 20.0, doc="slow_filter first_order: high-pass time "
                                                   "constant of X_w in the D_ev term, in periods"),
     "drift_periods": Num(5.0, 2.0, 200.0, doc="drift restoring time constant, in periods"),
@@ -186,9 +193,12 @@ class Piston(Part):
         self.eta_w = 0.0
         self.eta_w_mean = 0.0
         self.eta_t = 0.0
-        self.period_filter = c["slow_filter"] == "period"
+        self.period_filter = c["slow_filter"] in ("period", "period_trend")
+        self.trend = c["slow_filter"] == "period_trend"
         self._X_T = PeriodMean(c["T"])    # running means over one period
         self._eta_T = PeriodMean(c["T"])
+        self._X_2T = PeriodMean(2 * c["T"]) if self.trend else None   # and over two
+        self._eta_2T = PeriodMean(2 * c["T"]) if self.trend else None
         self._g = np.zeros(1)
         self._eta = np.zeros(1)
 
@@ -226,7 +236,12 @@ class Piston(Part):
             V = self.omega / self.Q * eta
         else:
             self.eta_w = self.measure(sim)
-            if self.period_filter:
+            if self.trend:
+                self.eta_w_mean = (2 * self._eta_T.value(t, self.eta_w)
+                                   - self._eta_2T.value(t, self.eta_w))
+                X_slow = self.X_mean = (2 * self._X_T.value(t, self.X)
+                                        - self._X_2T.value(t, self.X))
+            elif self.period_filter:
                 self.eta_w_mean = self._eta_T.value(t, self.eta_w)
                 X_slow = self.X_mean = self._X_T.value(t, self.X)
             else:
@@ -247,6 +262,9 @@ class Piston(Part):
             if self.c["absorption"] != "off":
                 self._X_T.add(t + dt, self.X)
                 self._eta_T.add(t, self.eta_w)
+                if self.trend:
+                    self._X_2T.add(t + dt, self.X)
+                    self._eta_2T.add(t, self.eta_w)
             return
         self.X_lp_hp += dt / self.tau_hp * (self.X - self.X_lp_hp)
         self.X_mean += dt / self.tau_d * (self.X - self.X_mean)
