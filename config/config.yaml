@@ -28,6 +28,22 @@ scenes:
     snapshot_every: 1.0
   current_alone_lid_dp002: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.02, t_end: 20.0,
     snapshot_every: 1.0}
+  # the seiche ramp without the lid (README "The start-up seiche"): a linear ramp one
+  # sloshing period long (11.31 s), so the runs are longer to leave a window after it
+  current_alone_seiche:
+    scene: config/scenes/current_alone.yaml
+    analysis: current
+    dp: 0.01
+    t_end: 28.0
+    set: [parts.current.ramp=seiche, parts.current.rigid_lid=false]
+    snapshot_every: 4.0
+  current_alone_seiche_dp002:
+    scene: config/scenes/current_alone.yaml
+    analysis: current
+    dp: 0.02
+    t_end: 30.0
+    set: [parts.current.ramp=seiche, parts.current.rigid_lid=false]
+    snapshot_every: 1.0
   # the long-run steadiness test (current_alone.yaml's 9.7 m tank, outlet 2.9 m past the
   # probes: README "Currents")
   current_alone_60s:

@@ -54,22 +54,33 @@ def main(runs, probes, out_profile, out_startup):
     fig.tight_layout()
     fig.savefig(out_profile, dpi=130)
 
-    fig, axs = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
+    fig, axs = plt.subplots(3, 1, figsize=(10, 8), sharex=True)
+    x0 = None
     for run, ds in sets:
-        t0 = ds.attrs.get("current_t0", 0.0)
-        axs[0].plot(ds["time"], ds["eta"].sel(gauge="g_3L") * 1000, lw=0.9, label=label(run, ds))
+        t0 = float(ds.attrs.get("current_t0", 0.0))
+        g0 = str(ds["gauge"].values[0])   # the first gauge: near the paddle end, where the
+        x0 = float(ds["gauge_x"].sel(gauge=g0))  # tank's first sloshing mode has its antinode
+        line, = axs[0].plot(ds["time"], ds["eta"].sel(gauge=g0) * 1000, lw=0.8,
+                            label=label(run, ds) + f", ramp t0 = {t0:.2f} s")
+        axs[1].plot(ds["time"], ds["eta"].sel(gauge="g_3L") * 1000, lw=0.8,
+                    color=line.get_color())
         dm = ds["u"].sel(probe=profile_ids(ds)).mean("probe")
-        axs[1].plot(ds["time"], dm, lw=0.9, label=run)
-    axs[0].axvline(t0, color="grey", ls=":", label=f"end of the ramp t0 = {t0:.2f} s")
-    axs[0].set_ylabel("η at x = 3L [mm]")
-    axs[1].set_ylabel("depth mean of the nine probes [m/s]")
+        axs[2].plot(ds["time"], dm, lw=0.8, color=line.get_color())
+        for ax in axs:
+            ax.axvline(t0, color=line.get_color(), ls=":", lw=0.8)
+    if x0 is not None:
+        axs[0].set_ylabel(f"η at x = {x0:g} m [mm]")
+    axs[1].set_ylabel("η at x = 3L [mm]")
+    axs[2].set_ylabel("depth mean of the\nnine probes at 3L [m/s]")
     if U is not None:
-        axs[1].axhline(U, color="k", ls="--", label=f"target U = {U:+.2f} m/s")
-    axs[1].set_xlabel("t [s]")
-    axs[0].set_title("Start-up of the current")
+        axs[2].axhline(U, color="k", ls="--", label=f"target U = {U:+.2f} m/s")
+    axs[2].set_xlabel("t [s]  (dotted: the end of each run's ramp)")
+    axs[0].set_title("Start-up of the current: rigid lid on and off, slides' and seiche ramps "
+                     "(all curves SPH)")
     for ax in axs:
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=6)
+    axs[0].legend(fontsize=6)
+    axs[2].legend(fontsize=6)
     fig.tight_layout()
     fig.savefig(out_startup, dpi=130)
 
