@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from sph.config import load_scene
-from sph.parts.piston import PeriodMean, Piston
+from sph.parts.piston import PeriodMean, Piston, SlowMean
 from sph.scene import constants
 
 
@@ -72,15 +72,14 @@ def test_first_order_high_pass_makes_the_slow_loop_grow(dp):
 def test_trend_corrected_period_mean_follows_a_ramp_without_lag():
     rng = np.random.default_rng(11)
     w = 2 * math.pi
-    m1, m2 = PeriodMean(1.0), PeriodMean(2.0)
+    m = SlowMean(1.0, trend=True)   # what slow_filter period_trend uses
     t, errs = 0.0, []
     while t < 8.0:
         y = 0.3 + 0.01 * t + 0.02 * math.cos(w * t + 0.4) + 0.005 * math.sin(2 * w * t)
-        v = 2 * m1.value(t, y) - m2.value(t, y)
+        v = m.value(t, y)
         if t > 2.0:
             errs.append(v - (0.3 + 0.01 * t))             # no lag on a linear trend
-        m1.add(t, y)
-        m2.add(t, y)
+        m.add(t, y)
         t += rng.uniform(2e-4, 3e-3)
     assert max(abs(e) for e in errs) < 1e-6
 

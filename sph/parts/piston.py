@@ -134,6 +134,24 @@ class PeriodMean:
         return (I_end - I0) / self.T
 
 
+
+class SlowMean:
+    """The slow part of a signal for ``slow_filter`` period (the mean over the last period,
+    m_T) or period_trend (2 m_T - m_2T, without m_T's lag of T/2 on a trend)."""
+
+    def __init__(self, T, trend=False):
+        self._T = PeriodMean(T)
+        self._2T = PeriodMean(2 * T) if trend else None
+
+    def add(self, t, y):
+        self._T.add(t, y)
+        if self._2T is not None:
+            self._2T.add(t, y)
+
+    def value(self, t, y):
+        m = self._T.value(t, y)
+        return m if self._2T is None else 2 * m - self._2T.value(t, y)
+
 @register
 class Piston(Part):
     name = "piston"
@@ -194,11 +212,9 @@ class Piston(Part):
         self.eta_w_mean = 0.0
         self.eta_t = 0.0
         self.period_filter = c["slow_filter"] in ("period", "period_trend")
-        self.trend = c["slow_filter"] == "period_trend"
-        self._X_T = PeriodMean(c["T"])    # running means over one period
-        self._eta_T = PeriodMean(c["T"])
-        self._X_2T = PeriodMean(2 * c["T"]) if self.trend else None   # and over two
-        self._eta_2T = PeriodMean(2 * c["T"]) if self.trend else None
+        trend = c["slow_filter"] == "period_trend"
+        self._X_T = SlowMean(c["T"], trend)
+        self._eta_T = SlowMean(c["T"], trend)
         self._g = np.zeros(1)
         self._eta = np.zeros(1)
 
@@ -236,12 +252,7 @@ class Piston(Part):
             V = self.omega / self.Q * eta
         else:
             self.eta_w = self.measure(sim)
-            if self.trend:
-                self.eta_w_mean = (2 * self._eta_T.value(t, self.eta_w)
-                                   - self._eta_2T.value(t, self.eta_w))
-                X_slow = self.X_mean = (2 * self._X_T.value(t, self.X)
-                                        - self._X_2T.value(t, self.X))
-            elif self.period_filter:
+            if self.period_filter:
                 self.eta_w_mean = self._eta_T.value(t, self.eta_w)
                 X_slow = self.X_mean = self._X_T.value(t, self.X)
             else:
@@ -262,9 +273,6 @@ class Piston(Part):
             if self.c["absorption"] != "off":
                 self._X_T.add(t + dt, self.X)
                 self._eta_T.add(t, self.eta_w)
-                if self.trend:
-                    self._X_2T.add(t + dt, self.X)
-                    self._eta_2T.add(t, self.eta_w)
             return
         self.X_lp_hp += dt / self.tau_hp * (self.X - self.X_lp_hp)
         self.X_mean += dt / self.tau_d * (self.X - self.X_mean)
