@@ -224,3 +224,47 @@ def test_seiche_ramp_leaves_less_sloshing_than_the_slides_ramp(lidless_starts):
     late = seiche.sel(time=slice(16.0, 24.0))
     ids = [str(p) for p in seiche["probe"].values if str(p).startswith("u_z")]
     assert late["u"].sel(probe=ids).mean().item() == pytest.approx(0.08, rel=0.1)
+
+
+@pytest.mark.parametrize("mode", ["fluid", "wave"])
+def test_buffer_pressure_follows_the_fluid_above_its_opening(mode):
+    """buffer_pressure: the buffers and the walls beside an opening take the hydrostatic
+    density plus the fluid's departure from it just above that opening, and only that
+    opening's; the wave mode passes a sudden departure and takes a lasting one out."""
+    sim = build(**{"parts.current.buffer_pressure": mode})
+    cur = next(p for p in sim.parts if p.name == "current")
+    k, S, kind = cur.k, sim.S, sim.kind
+    x, z, rho = S[0], S[1], S[4]
+
+    def rho_h(zz):
+        return k.rho0 * (1.0 + k.rho0 * k.g * (k.depth - zz) / k.B) ** (1.0 / 7.0)
+
+    lo, nbin = cur._pbins[1]  # the outlet's bins
+    above = (kind == kinds.FLUID) & (z > 0) & (z < 2 * k.h) & (x >= lo) & \
+        (x < lo + nbin * cur._pw)
+    assert above.sum() > 20
+    delta = 0.37
+    rho[above] = rho_h(z[above]) + delta
+    dt = 0.1 * cur.c["buffer_pressure_tau"]
+    cur._buffer_pressure(sim, dt)
+    out = kind == kinds.BUFFER_OUT
+    inl = kind == kinds.BUFFER_IN
+    got_out = rho[out] - rho_h(z[out])
+    expect = delta if mode == "fluid" else delta * (1 - 0.1)
+    assert np.allclose(got_out, expect, atol=1e-9)
+    # the inlet's fluid was left hydrostatic: its buffer gains nothing
+    assert np.abs(rho[inl] - rho_h(z[inl])).max() < 0.02 * delta
+    walls = kind == kinds.WALL_IMPOSED
+    near_out = walls & (x >= lo) & (x < lo + nbin * cur._pw)
+    assert near_out.sum() > 0 and (walls & ~near_out).sum() > 0
+    assert np.allclose(rho[near_out] - rho_h(z[near_out]), expect, atol=1e-9)
+    assert np.abs(rho[walls & ~near_out] - rho_h(z[walls & ~near_out])).max() < 0.02 * delta
+    # a departure that lasts: kept in full by fluid, taken out by wave within 5 tau
+    for _ in range(50):
+        rho[above] = rho_h(z[above]) + delta
+        cur._buffer_pressure(sim, dt)
+    left = np.abs(rho[out] - rho_h(z[out])).max()
+    if mode == "fluid":
+        assert left == pytest.approx(delta, abs=1e-9)
+    else:
+        assert left < 0.01 * delta

@@ -65,6 +65,15 @@ SCHEMA = Dict({
     "rigid_lid": Bool(True, doc="hold w = 0 in the top lid_layers during the ramp"),
     "lid_layers": Num(3, 1, 20, integer=True, doc="rigid lid thickness in dp"),
     "flux_correction": Bool(True, doc="U_c = U d / (n_col dp sin theta) (else U d / D)"),
+    "buffer_pressure": Str("hydrostatic", choices=("hydrostatic", "fluid", "wave"),
+                           doc="pressure of the buffers and of the walls beside them. "
+                               "hydrostatic: rho0 g (d - z) (the slides); fluid: plus the "
+                               "fluid's departure from hydrostatic just above the opening, "
+                               "per column bin; wave: plus only that departure's part "
+                               "faster than buffer_pressure_tau (the waves' pressure)"),
+    "buffer_pressure_tau": Num(2.0, 0.01, 100.0,
+                               doc="time constant [s] of the slow part that the wave "
+                                   "buffer pressure takes out"),
 }, optional=True, doc="current generator: inclined inlet/outlet channels under the bed")
 
 
@@ -139,6 +148,40 @@ def _transitions(x, z, u, w, rho, uh, wh, rhoh, kind, k_fluid, k_in, k_out,
             rho[i] = r
             rhoh[i] = r
     return n_f, n_o, n_r, n_i
+
+
+@njit(cache=True)
+def _bed_departure(x, z, rho, kind, k_fluid, lo, width, nbin, zmax, depth, rho0, g, B,
+                   acc, cnt):
+    """Per bin of width ``width`` from x = lo: the sum and count of the fluid's density
+    departure from hydrostatic, rho - rho_h(z), over fluid with 0 < z < zmax."""
+    for i in range(x.shape[0]):
+        if kind[i] == k_fluid and z[i] > 0.0 and z[i] < zmax:
+            b = int(math.floor((x[i] - lo) / width))
+            if 0 <= b < nbin:
+                acc[b] += rho[i] - _hydrostatic_rho(z[i], depth, rho0, g, B)
+                cnt[b] += 1.0
+
+
+@njit(cache=True)
+def _add_departure(x, z, rho, rhoh, kind, k_a, k_b, k_c, lo, width, nbin, dep, depth, rho0,
+                   g, B):
+    """Buffer particles of kind k_a (x clipped into the bins' range: the channel leans
+    beyond them) and particles of kinds k_b, k_c whose x lies in the bins: rho = rho_h(z)
+    + the departure of their bin."""
+    for i in range(x.shape[0]):
+        k = kind[i]
+        if k == k_a or k == k_b or k == k_c:
+            b = int(math.floor((x[i] - lo) / width))
+            if k != k_a and (b < 0 or b >= nbin):
+                continue
+            if b < 0:
+                b = 0
+            if b >= nbin:
+                b = nbin - 1
+            r = _hydrostatic_rho(z[i], depth, rho0, g, B) + dep[b]
+            rho[i] = r
+            rhoh[i] = r
 
 
 @njit(cache=True)
@@ -270,6 +313,14 @@ class Current(Part):
         self.in_box = (self.x_in - ext, self.x_in + self.W + ext)
         self.out_box = (self.x_out - ext, self.x_out + self.W + ext)
         self.bed_holes = (self.in_box, self.out_box)
+        # bins for buffer_pressure: the opening and 2h beyond each side, 2 dp wide
+        self._pw = 2 * dp
+        self._pbins = []
+        for x_o in (self.x_in, self.x_out):
+            lo = x_o - 2 * h
+            self._pbins.append((lo, int(math.ceil((self.W + 4 * h) / self._pw))))
+        self._pslow = [np.zeros(n) for _, n in self._pbins]
+        self.dep_last = [np.zeros(n) for _, n in self._pbins]
 
     # ---------------------------------------------------------------- particles
     def edit_particles(self, groups):
@@ -343,6 +394,29 @@ class Current(Part):
         if self.c["rigid_lid"] and t + dt <= self.t0:
             _lid(S[1], S[3], S[6], sim.kind, kinds.FLUID,
                  k.depth - self.c["lid_layers"] * k.dp)
+        if self.c["buffer_pressure"] != "hydrostatic":
+            self._buffer_pressure(sim, dt)
+
+    def _buffer_pressure(self, sim, dt):
+        """Buffers and the walls beside them take the pressure of the fluid just above
+        their opening (``buffer_pressure``): the bed's hydrostatic pressure plus the mean
+        departure from it of the fluid within 2h above the bed, in bins of 2 dp across the
+        opening and 2h beyond each side. The EOS of the next step sees it."""
+        k, S = self.k, sim.S
+        for j, (lo, nbin) in enumerate(self._pbins):
+            acc = np.zeros(nbin)
+            cnt = np.zeros(nbin)
+            _bed_departure(S[0], S[1], S[4], sim.kind, kinds.FLUID, lo, self._pw, nbin,
+                           2 * k.h, k.depth, k.rho0, k.g, k.B, acc, cnt)
+            dep = np.where(cnt > 0, acc / np.maximum(cnt, 1.0), 0.0)
+            if self.c["buffer_pressure"] == "wave":
+                a = min(1.0, dt / self.c["buffer_pressure_tau"])
+                self._pslow[j] += a * (dep - self._pslow[j])
+                dep = dep - self._pslow[j]
+            self.dep_last[j] = dep
+            kb = kinds.BUFFER_IN if j == 0 else kinds.BUFFER_OUT
+            _add_departure(S[0], S[1], S[4], S[7], sim.kind, kb, kinds.WALL_IMPOSED, -1,
+                           lo, self._pw, nbin, dep, k.depth, k.rho0, k.g, k.B)
 
     def sample(self, sim):
         kk = sim.kind
