@@ -394,7 +394,8 @@ class Current(Part):
         if self.c["rigid_lid"] and t + dt <= self.t0:
             _lid(S[1], S[3], S[6], sim.kind, kinds.FLUID,
                  k.depth - self.c["lid_layers"] * k.dp)
-        if self.c["buffer_pressure"] != "hydrostatic":
+        if self.c.get("buffer_pressure", "hydrostatic") != "hydrostatic":
+            # .get: a checkpoint written before the key existed resumes hydrostatic
             self._buffer_pressure(sim, dt)
 
     def _buffer_pressure(self, sim, dt):
