@@ -52,6 +52,15 @@ scenes:
     dp: 0.02
     t_end: 60.0
     snapshot_every: 5.0
+  # the same at the scenes' resolution, with the start that needs no lid (README "Currents",
+  # "A 60 s current at dp = 0.01 m"; about 65 min on 2 threads)
+  current_alone_60s_seiche:
+    scene: config/scenes/current_alone.yaml
+    analysis: current
+    dp: 0.01
+    t_end: 60.0
+    snapshot_every: 5.0
+    set: [parts.current.ramp=seiche, parts.current.rigid_lid=false]
   sweep_current_th30_D10:
     scene: config/scenes/current_alone.yaml
     analysis: current

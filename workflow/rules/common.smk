@@ -32,6 +32,11 @@ def runs_of(kind):
     return [k for k, v in config["scenes"].items() if v["analysis"] == kind]
 
 
+def long_current_runs(t_min=40.0):
+    """Current runs whose configured t_end is at least t_min: the steadiness test."""
+    return [k for k in runs_of("current") if config["scenes"][k].get("t_end", 0.0) >= t_min]
+
+
 def all_targets():
     out = [f"{RESULTS}/tables/runs.csv", f"{RESULTS}/tables/refusals.csv"]
     if runs_of("still_water"):
@@ -44,6 +49,8 @@ def all_targets():
     if runs_of("current"):
         out += [f"{RESULTS}/tables/currents.csv", f"{RESULTS}/figures/current_profiles.png",
                 f"{RESULTS}/figures/current_startup.png"]
+    if long_current_runs():
+        out += [f"{RESULTS}/figures/current_steady.png", f"{RESULTS}/tables/current_steady.csv"]
     if any(r.startswith("sweep_") for r in config["scenes"]):
         out.append(f"{RESULTS}/tables/sweep.csv")
     if config.get("convergence"):

@@ -65,6 +65,26 @@ rule figure_current:
         "../scripts/figure_current.py"
 
 
+rule figure_current_steady:
+    """Long current runs: depth mean and top probe at 3L against time, profiles by 10 s
+    window, and their drift (issue 4, criterion 3)."""
+    input:
+        code=ANALYSIS_CODE,
+        probes=expand("{res}/runs/{scene}/probes.nc", res=RESULTS, scene=long_current_runs()),
+    output:
+        png=report(f"{RESULTS}/figures/current_steady.png", category="figures"),
+        csv=report(f"{RESULTS}/tables/current_steady.csv", category="tables"),
+        md=f"{RESULTS}/tables/current_steady.md",
+    log:
+        f"{RESULTS}/logs/figure_current_steady.log",
+    params:
+        runs=long_current_runs(),
+    conda:
+        "../envs/sph.yaml"
+    script:
+        "../scripts/figure_current_steady.py"
+
+
 rule effective_region:
     """Wave height along the tank and the effective region of every wave run."""
     input:
