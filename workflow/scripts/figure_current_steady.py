@@ -89,9 +89,14 @@ def main(runs, probes, out_png, out_csv, out_md):
         ax.axvline(100 * U, color="k", ls="--", lw=0.8, label="target U (not a measurement)")
         ax.set_xlabel("u [cm/s]")
         ax.set_ylabel("z above bed [m]")
-        ax.set_title(f"{run}: mean profile at x = 3L, 10 s windows", fontsize=9)
+        ax.set_title(f"{run}:\nmean profile at x = 3L, 10 s windows", fontsize=9)
         ax.legend(fontsize=7)
         ax.grid(alpha=0.3)
+    if len(sets) > 1:  # one velocity scale for every profile panel
+        lo = min(a.get_xlim()[0] for a in axs[1:])
+        hi = max(a.get_xlim()[1] for a in axs[1:])
+        for a in axs[1:]:
+            a.set_xlim(lo, hi)
     if sets:
         axs[0].axhline(100 * U, color="k", ls=":", lw=0.8, label="target U (not a measurement)")
     axs[0].set_xlabel("t [s]")
