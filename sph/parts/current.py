@@ -164,14 +164,13 @@ def _bed_departure(x, z, rho, kind, k_fluid, lo, width, nbin, zmax, depth, rho0,
 
 
 @njit(cache=True)
-def _add_departure(x, z, rho, rhoh, kind, k_a, k_b, k_c, lo, width, nbin, dep, depth, rho0,
-                   g, B):
+def _add_departure(x, z, rho, rhoh, kind, k_a, k_b, lo, width, nbin, dep, depth, rho0, g, B):
     """Buffer particles of kind k_a (x clipped into the bins' range: the channel leans
-    beyond them) and particles of kinds k_b, k_c whose x lies in the bins: rho = rho_h(z)
-    + the departure of their bin."""
+    beyond them) and particles of kind k_b whose x lies in the bins: rho = rho_h(z) + the
+    departure of their bin."""
     for i in range(x.shape[0]):
         k = kind[i]
-        if k == k_a or k == k_b or k == k_c:
+        if k == k_a or k == k_b:
             b = int(math.floor((x[i] - lo) / width))
             if k != k_a and (b < 0 or b >= nbin):
                 continue
@@ -320,7 +319,6 @@ class Current(Part):
             lo = x_o - 2 * h
             self._pbins.append((lo, int(math.ceil((self.W + 4 * h) / self._pw))))
         self._pslow = [np.zeros(n) for _, n in self._pbins]
-        self.dep_last = [np.zeros(n) for _, n in self._pbins]
 
     # ---------------------------------------------------------------- particles
     def edit_particles(self, groups):
@@ -414,10 +412,9 @@ class Current(Part):
                 a = min(1.0, dt / self.c["buffer_pressure_tau"])
                 self._pslow[j] += a * (dep - self._pslow[j])
                 dep = dep - self._pslow[j]
-            self.dep_last[j] = dep
             kb = kinds.BUFFER_IN if j == 0 else kinds.BUFFER_OUT
-            _add_departure(S[0], S[1], S[4], S[7], sim.kind, kb, kinds.WALL_IMPOSED, -1,
-                           lo, self._pw, nbin, dep, k.depth, k.rho0, k.g, k.B)
+            _add_departure(S[0], S[1], S[4], S[7], sim.kind, kb, kinds.WALL_IMPOSED, lo,
+                           self._pw, nbin, dep, k.depth, k.rho0, k.g, k.B)
 
     def sample(self, sim):
         kk = sim.kind

@@ -134,7 +134,6 @@ class PeriodMean:
         return (I_end - I0) / self.T
 
 
-
 class SlowMean:
     """The slow part of a signal for ``slow_filter`` period (the mean over the last period,
     m_T) or period_trend (2 m_T - m_2T, without m_T's lag of T/2 on a trend)."""
@@ -151,6 +150,7 @@ class SlowMean:
     def value(self, t, y):
         m = self._T.value(t, y)
         return m if self._2T is None else 2 * m - self._2T.value(t, y)
+
 
 @register
 class Piston(Part):
