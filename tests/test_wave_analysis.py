@@ -92,3 +92,21 @@ def test_velocity_stats_crest_trough_and_mean():
     assert s["crest"] == pytest.approx(0.08 + 0.05 + 0.005, abs=2e-3)
     assert s["trough"] == pytest.approx(0.08 - 0.05 + 0.005, abs=2e-3)
     assert s["amp1"] == pytest.approx(0.05, rel=1e-6)
+
+
+def test_harmonic_fit_slow_terms_take_a_drift_out_of_the_first_harmonic():
+    """A paddle stroke of 16 mm riding on a drift of 4.6 mm/s (the current scenes' slow
+    paddle motion, session 15): the plain mean reads the drift as 2 b / omega of first
+    harmonic; a linear slow term reads the stroke."""
+    t = np.arange(8.0, 12.0, 0.025)
+    b = 0.0046
+    y = 0.008 * np.cos(W * t + 1.2) + b * (t - 8.0)
+    _, B0 = harmonic_fit(t, y, W)
+    _, B1 = harmonic_fit(t, y, W, slow_degree=1)
+    err0 = abs(B0[0] - 0.008 * np.exp(1.2j))
+    assert err0 == pytest.approx(2 * b / W, rel=0.02)
+    assert 2 * abs(B1[0]) == pytest.approx(0.016, rel=1e-9)
+    y2 = y + 0.003 * ((t - 10.0) / 2.0) ** 2
+    assert 2 * abs(harmonic_fit(t, y2, W, slow_degree=2)[1][0]) == pytest.approx(0.016, rel=1e-9)
+    with pytest.raises(ValueError, match="slow_degree"):
+        harmonic_fit(t, y, W, slow_degree=-1)
