@@ -44,6 +44,34 @@ scenes:
     t_end: 30.0
     set: [parts.current.ramp=seiche, parts.current.rigid_lid=false]
     snapshot_every: 1.0
+  # the waves on the current with the start that needs no lid (the seiche ramp, 11.31 s),
+  # 30 s so that the analysis window at 3L (from the ramp's end + travel + 3 T, 19.6 s) holds
+  # 10 periods (README "Currents", "The opposing waves' height and the start-up"; about 34 min
+  # each on 2 threads at dp = 0.01 m)
+  wave_following_current_seiche:
+    scene: config/scenes/wave_following_current.yaml
+    analysis: wave
+    dp: 0.01
+    t_end: 30.0
+    set: [parts.current.ramp=seiche, parts.current.rigid_lid=false]
+  wave_opposing_current_seiche:
+    scene: config/scenes/wave_opposing_current.yaml
+    analysis: wave
+    dp: 0.01
+    t_end: 30.0
+    set: [parts.current.ramp=seiche, parts.current.rigid_lid=false]
+  wave_following_current_seiche_dp002:
+    scene: config/scenes/wave_following_current.yaml
+    analysis: wave
+    dp: 0.02
+    t_end: 30.0
+    set: [parts.current.ramp=seiche, parts.current.rigid_lid=false]
+  wave_opposing_current_seiche_dp002:
+    scene: config/scenes/wave_opposing_current.yaml
+    analysis: wave
+    dp: 0.02
+    t_end: 30.0
+    set: [parts.current.ramp=seiche, parts.current.rigid_lid=false]
   # the long-run steadiness test (current_alone.yaml's 9.7 m tank, outlet 2.9 m past the
   # probes: README "Currents")
   current_alone_60s:

@@ -1,0 +1,123 @@
+name: wave_opposing_current_seiche_gauges
+description: Umeyama (2011) waves opposing a current, T = 1 s, H = 2.34 cm, U = -0.08
+  m/s
+reference: Umeyama M. (2011) J. Waterw. Port Coast. Ocean Eng. 137(2) 85-94; He et
+  al. (2017)
+resolution:
+  dp: 0.01
+physics:
+  h_over_dp: 2.5
+  delta: 0.1
+  alpha: 0.003
+  wall_viscosity: 0.0
+  eps: 0.0
+  packing_tau: 1.0
+  packing_surface_tau: 1.0
+tank:
+  length: 9.7
+  height: 0.4
+fluid:
+  depth: 0.3
+  lattice: hydrostatic
+run:
+  t_end: 30.0
+  probe_every: 0.025
+parts:
+  piston:
+    H: 0.0234
+    H_at: current
+    T: 1.0
+    absorption: seed
+  current:
+    U: -0.08
+    D: 0.3
+    theta_deg: 45.0
+    x_upstream: 0.8
+    x_downstream: 7.0
+    n_b: 8
+    rigid_lid: false
+    ramp: seiche
+  sponge:
+    x_start: 7.6
+    length: 2.1
+    alpha_s: 5.0
+probes:
+  gauges:
+  - id: g_0.5m
+    x: 0.5
+  - id: g_1.50m
+    x: 1.5
+  - id: g_2.00m
+    x: 2.0
+  - id: g_2.50m
+    x: 2.5
+  - id: g_3.00m
+    x: 3.0
+  - id: g_3.50m
+    x: 3.5
+  - id: g_3L
+    x: 4.119
+  - id: g_3L+L/10
+    x: 4.244
+  - id: g_3L+L/4
+    x: 4.433
+  - id: g_5.0m
+    x: 5.0
+  - id: g_6.0m
+    x: 6.0
+  - id: x_0.20m
+    x: 0.2
+  - id: x_0.30m
+    x: 0.3
+  - id: x_0.40m
+    x: 0.4
+  - id: x_0.60m
+    x: 0.6
+  - id: x_0.70m
+    x: 0.7
+  - id: x_1.30m
+    x: 1.3
+  - id: x_1.40m
+    x: 1.4
+  - id: x_1.60m
+    x: 1.6
+  - id: x_1.70m
+    x: 1.7
+  - id: x_1.80m
+    x: 1.8
+  - id: x_2.20m
+    x: 2.2
+  - id: x_2.70m
+    x: 2.7
+  - id: x_3.20m
+    x: 3.2
+  - id: x_3.70m
+    x: 3.7
+  points:
+  - id: u_z0.03
+    x: 4.119
+    z: 0.03
+  - id: u_z0.06
+    x: 4.119
+    z: 0.06
+  - id: u_z0.09
+    x: 4.119
+    z: 0.09
+  - id: u_z0.12
+    x: 4.119
+    z: 0.12
+  - id: u_z0.15
+    x: 4.119
+    z: 0.15
+  - id: u_z0.18
+    x: 4.119
+    z: 0.18
+  - id: u_z0.21
+    x: 4.119
+    z: 0.21
+  - id: u_z0.24
+    x: 4.119
+    z: 0.24
+  - id: u_z0.27
+    x: 4.119
+    z: 0.27
