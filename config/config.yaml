@@ -46,7 +46,8 @@ scenes:
     snapshot_every: 1.0
   # the waves on the current with the start that needs no lid (the seiche ramp, 11.31 s),
   # 30 s so that the analysis window at 3L (from the ramp's end + travel + 3 T, 19.6 s) holds
-  # 10 periods (README "Currents", "The opposing waves' height and the start-up"; about 34 min
+  # 10 periods (README "Currents", "The opposing waves' height: resolution, the paddle, and the
+  # start-up"; about 34 min
   # each on 2 threads at dp = 0.01 m)
   wave_following_current_seiche:
     scene: config/scenes/wave_following_current.yaml

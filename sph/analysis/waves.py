@@ -26,7 +26,7 @@ def harmonic_fit(t, y, omega, n_harm=2, slow_degree=0):
     that a slow motion in the window (a drift, a seiche much longer than the window) is not
     read as part of the first harmonic. A plain mean (degree 0) over whole periods reads a
     trend b t as a first harmonic of amplitude 2 b / omega; the paddle's slow motion in the
-    current scenes is enough for that to be 10-25 % of its stroke in a 4 s window
+    current scenes is enough for that to be up to 20 % of its stroke in a 4 s window
     (README "Currents", docs/validation/session15_2026-12-17). The returned mean is then the
     polynomial's value at the middle of the window."""
     t = np.asarray(t, float)
@@ -35,9 +35,10 @@ def harmonic_fit(t, y, omega, n_harm=2, slow_degree=0):
     t, y = t[ok], y[ok]
     if slow_degree < 0:
         raise ValueError(f"slow_degree must be >= 0, got {slow_degree}")
-    tc = t - 0.5 * (t.min() + t.max()) if t.size else t
-    half = max(0.5 * float(np.ptp(t)) if t.size else 0.0, 1e-12)
-    cols = [(tc / half) ** p for p in range(slow_degree + 1)]
+    cols = [np.ones_like(t)]
+    if slow_degree:  # powers of t scaled to [-1, 1] over the window, for conditioning
+        s = (t - 0.5 * (t.min() + t.max())) / max(0.5 * float(np.ptp(t)), 1e-12)
+        cols += [s ** p for p in range(1, slow_degree + 1)]
     for n in range(1, n_harm + 1):
         cols += [np.cos(n * omega * t), np.sin(n * omega * t)]
     A = np.stack(cols, axis=1)
