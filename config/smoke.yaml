@@ -30,23 +30,26 @@ scenes:
     dp: 0.02
     t_end: 8.0
     set: [parts.piston.absorption=off]
+  # the current runs are seconds long, so they take the slides' 0.82 s start (docs/parts.md)
   current_alone:
     scene: config/scenes/current_alone.yaml
     analysis: current
     dp: 0.02
     t_end: 4.0
     snapshot_every: 1.0
+    set: [parts.current.ramp=slides, parts.current.rigid_lid=true]
   current_alone_nolid:
     scene: config/scenes/current_alone.yaml
     analysis: current
     dp: 0.02
     t_end: 4.0
-    set: [parts.current.rigid_lid=false]
+    set: [parts.current.ramp=slides, parts.current.rigid_lid=false]
   wave_following_current:
     scene: config/scenes/wave_following_current.yaml
     analysis: wave
     dp: 0.02
     t_end: 11.0
+    set: [parts.current.ramp=slides, parts.current.rigid_lid=true]
   hard_coarsest:
     scene: config/scenes/hard/coarsest.yaml
     analysis: stability
@@ -76,7 +79,8 @@ scenes:
     analysis: current
     dp: 0.02
     t_end: 3.0
-    set: [parts.current.theta_deg=30, parts.current.D=0.2, parts.current.x_downstream=6.9]
+    set: [parts.current.ramp=slides, parts.current.rigid_lid=true, parts.current.theta_deg=30, parts.current.D=0.2,
+          parts.current.x_downstream=6.9]
 convergence:
   steep_wave: [conv_steep_dp0025, conv_steep_dp003, conv_steep_dp004]
 effective_region:

@@ -20,23 +20,54 @@ Thread count: :func:`set_threads` (the CLI's ``--threads``, the workflow's ``thr
 """
 from __future__ import annotations
 
+import ast
 import hashlib
 import os
 from pathlib import Path
 
 
-def source_digest(skip=lambda rel: False) -> str:
-    """SHA-256 (16 hex digits) over the package's .py files, their paths relative to
-    ``sph/`` and contents, leaving out those for which ``skip(rel)`` is true. Also used by
-    :func:`sph.output.source_hash` (before numba is imported, so it lives here)."""
-    h = hashlib.sha256()
-    root = Path(__file__).resolve().parent
+def _files(root, skip):
     for p in sorted(root.rglob("*.py")):
         rel = p.relative_to(root).as_posix()
-        if skip(rel):
-            continue
+        if not skip(rel):
+            yield rel, p
+
+
+def source_digest(skip=lambda rel: False, root=None) -> str:
+    """SHA-256 (16 hex digits) over the package's .py files, byte for byte (their paths
+    relative to ``sph/`` and contents), leaving out those for which ``skip(rel)`` is true.
+    Names Numba's cache folder, which must change with any edit."""
+    h = hashlib.sha256()
+    root = Path(root) if root else Path(__file__).resolve().parent
+    for rel, p in _files(root, skip):
         h.update(rel.encode())
         h.update(p.read_bytes())
+    return h.hexdigest()[:16]
+
+
+def _code_of(src: str) -> str:
+    """The parsed code of a module with its comments, docstrings and layout left out."""
+    tree = ast.parse(src)
+    for node in ast.walk(tree):
+        body = getattr(node, "body", None)
+        if (isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef))
+                and body and isinstance(body[0], ast.Expr)
+                and isinstance(body[0].value, ast.Constant)
+                and isinstance(body[0].value.value, str)):
+            node.body = body[1:] or [ast.Pass()]
+    return ast.dump(tree, include_attributes=False)
+
+
+def code_digest(skip=lambda rel: False, root=None) -> str:
+    """SHA-256 (16 hex digits) over the code of the package's .py files: their paths and
+    parsed syntax trees, without comments, docstrings or line numbers. Editing the prose of
+    ``sph/`` leaves it unchanged; changing any statement, name or constant changes it. This
+    is the engine hash that names a run (:func:`sph.output.source_hash`)."""
+    h = hashlib.sha256()
+    root = Path(root) if root else Path(__file__).resolve().parent
+    for rel, p in _files(root, skip):
+        h.update(rel.encode())
+        h.update(_code_of(p.read_text()).encode())
     return h.hexdigest()[:16]
 
 

@@ -180,8 +180,8 @@ SCHEMA = Dict({
                                 doc="continuity with the velocity particles drift with (u + "
                                     "XSPH), so that density follows particle spacing; "
                                     "false: u alone, the slides' form (it damps waves less "
-                                    "and keeps the current's profile longer, README "
-                                    "'Continuity and XSPH')"),
+                                    "and keeps the current's profile longer; "
+                                    "docs/method.md, XSPH)"),
         "pair_pass": Str("symmetric", choices=("symmetric", "gather"),
                          doc="pair loop of the rates: symmetric (each pair once, terms to "
                              "both particles) or gather (each particle sums its own "

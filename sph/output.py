@@ -1,4 +1,4 @@
-"""netCDF output (DESIGN 3.8), written to a temporary name and renamed into place.
+"""netCDF output, written to a temporary name and renamed into place.
 
 ``probes.nc``     CF discrete sampling geometry ``timeSeries``: ``eta(time, gauge)`` with
                   coordinate ``gauge_x``; ``u, w, p (time, probe)`` with ``probe_x, probe_z``;
@@ -24,19 +24,23 @@ import numpy as np
 import xarray as xr
 
 from . import __version__
-from ._numba import source_digest
+from ._numba import code_digest
 from .core import kinds
 from .probes import DIAG_VARS
 
 _SRC = Path(__file__).resolve().parent
 
 
-def source_hash() -> str:
-    """Hash of the package's .py files that decide a simulation's result (the workflow
-    reruns the simulations when it changes): everything in ``sph/`` except the analysis
-    (``sph/analysis/``, which reruns the analyses through their own rules) and the
-    benchmark (``sph/bench.py``)."""
-    return source_digest(lambda rel: rel.startswith("analysis/") or rel == "bench.py")
+def _not_engine(rel: str) -> bool:
+    return rel.startswith("analysis/") or rel == "bench.py"
+
+
+def source_hash(root=None) -> str:
+    """The engine hash: the code (not the comments) of the .py files that decide a
+    simulation's result, so the workflow reruns the simulations when it changes. That is
+    everything in ``sph/`` except the analysis (``sph/analysis/``, rerun through its own
+    rules) and the benchmark (``sph/bench.py``)."""
+    return code_digest(_not_engine, root)
 
 
 # taken when the package is imported, at the start of a run: the code that runs is the code

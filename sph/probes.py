@@ -1,4 +1,4 @@
-"""Probes (DESIGN 3.6): wave gauges, velocity/pressure probes, run diagnostics.
+"""Probes: wave gauges, velocity/pressure probes, run diagnostics.
 
 Wave gauge at x: the kernel-interpolated fluid fraction
     phi(x, z) = sum_{j fluid} (m_j / rho_j) W(|r - r_j|)

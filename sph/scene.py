@@ -1,4 +1,4 @@
-"""Build a scene's particles from its validated configuration (DESIGN 3.2, 3.7).
+"""Build a scene's particles from its validated configuration.
 
 Lattice: fluid particles at ((i + 1/2) dp, (j + 1/2) dp), so the bed (z = 0) and the walls'
 inner faces lie half a spacing outside the outermost fluid particles. Wall particles (DBC)

@@ -1,4 +1,4 @@
-"""The simulation loop: state, neighbour sort, rates, parts' hooks, probes (DESIGN 3.7).
+"""The simulation loop: state, neighbour sort, rates, parts' hooks, probes.
 
 Each step, in this fixed order:
   1. sort particles by cell (all per-particle arrays permuted, cell list rebuilt);

@@ -1,4 +1,4 @@
-"""Wave theory for the tank (DESIGN 4): dispersion on a current, piston wavemaker transfer,
+"""Wave theory for the tank: dispersion on a current, piston wavemaker transfer,
 evanescent modes, Stokes 2 on a current, Fenton stream-function waves, wave action, limits.
 
 Conventions: z = 0 on the bed, still water at z = d; U is a uniform current, signed (> 0
@@ -105,7 +105,7 @@ def evanescent_sum(omega: float, d: float, n_terms: int = 20, x: float = 0.0,
                    g: float = G) -> float:
     """D_ev(x) = sum_n c_n exp(-k_n x), c_n = 4 sin^2(k_n d) / (2 k_n d + sin 2 k_n d).
 
-    The trigonometric form of the slides' sinh sum with imaginary k_n (DESIGN 3.3).
+    The trigonometric form of the slides' sinh sum with imaginary k_n.
     """
     kn = evanescent_roots(omega, d, n_terms, g)
     c = 4 * np.sin(kn * d) ** 2 / (2 * kn * d + np.sin(2 * kn * d))

@@ -64,3 +64,24 @@ def test_parts_are_optional_sections():
     assert cfg["parts"]["piston"] is None and cfg["parts"]["sponge"] is None
     with pytest.raises(ConfigError, match="parts.piston.Hs"):
         validate({"parts": {"piston": {"Hs": 0.02}}})
+
+
+@pytest.mark.parametrize("scene", ["current_alone", "wave_following_current",
+                                   "wave_opposing_current"])
+def test_current_scenes_start_with_the_seiche_ramp_and_hold_a_window(scene):
+    """With no --set, the current scenes start with the seiche ramp and no lid, and run long
+    enough that the window at 3L holds 10 periods after the ramp (current alone: 10 s)."""
+    from sph.analysis.waves import window
+    from sph.parts.current import seiche_period
+
+    cfg = load_scene(f"config/scenes/{scene}.yaml")
+    cur = cfg["parts"]["current"]
+    assert cur["ramp"] == "seiche" and cur["rigid_lid"] is False
+    t0 = seiche_period(cfg["tank"]["length"], cfg["fluid"]["depth"])
+    assert t0 == pytest.approx(11.31, abs=0.01)
+    t_end = cfg["run"]["t_end"]
+    if "piston" in cfg["parts"] and not cfg["parts"]["piston"].get("at_rest", False):
+        a, b = window(1.0, 4.119, cfg["fluid"]["depth"], cur["U"], t_end, t_ready=t0)
+        assert b - a >= 10.0 - 1e-9, (a, b)
+    else:
+        assert t_end - (t0 + 5.0) >= 10.0

@@ -18,6 +18,9 @@ from sph.core import kinds
 from sph.solver import Simulation
 
 SCENE = "config/scenes/current_alone.yaml"
+# the seconds-long runs here take the slides' 0.82 s start under the lid (the scene's own
+# seiche ramp lasts 11.3 s)
+SLIDES_START = ["--set", "parts.current.ramp=slides", "--set", "parts.current.rigid_lid=true"]
 
 
 def build(**kw):
@@ -85,7 +88,7 @@ def test_blocking_current_is_refused_before_the_run():
 def current_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("current_alone")
     rc = main(["run", SCENE, "--out", str(out), "--dp", "0.02", "--t-end", "4",
-               "--threads", "2"])
+               "--threads", "2", *SLIDES_START])
     assert rc == 0
     return xr.open_dataset(out / "probes.nc"), json.loads((out / "summary.json").read_text())
 
@@ -129,7 +132,7 @@ def test_depth_mean_velocity_at_3L(current_run):
 def test_opposing_layout_drives_the_current_upstream(tmp_path):
     out = tmp_path / "opposing"
     rc = main(["run", SCENE, "--out", str(out), "--dp", "0.02", "--t-end", "3",
-               "--threads", "2", "--set", "parts.current.U=-0.08"])
+               "--threads", "2", "--set", "parts.current.U=-0.08", *SLIDES_START])
     assert rc == 0
     ds = xr.open_dataset(out / "probes.nc")
     late = ds.sel(time=slice(2.0, None))

@@ -128,7 +128,8 @@ def test_surface_relaxation_takes_out_the_along_tank_trend_only():
 def coarse_current(tmp_path_factory):
     out = tmp_path_factory.mktemp("current_packing")
     rc = main(["run", "config/scenes/current_alone.yaml", "--out", str(out), "--dp", "0.04",
-               "--t-end", "24", "--threads", "2", "--checkpoint-every", "0"])
+               "--t-end", "24", "--threads", "2", "--checkpoint-every", "0",
+               "--set", "parts.current.ramp=slides", "--set", "parts.current.rigid_lid=true"])
     assert rc == 0
     return xr.open_dataset(out / "probes.nc"), json.loads((out / "summary.json").read_text())
 

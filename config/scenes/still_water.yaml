@@ -8,13 +8,13 @@ resolution:
   dp: 0.01
 
 physics:
-  h_over_dp: 2.0      # the slides use 1.7; 2.0 + delta keeps still water at rest (README)
+  h_over_dp: 2.0      # the slides use 1.7; 2.0 with delta keeps still water at rest (docs/method.md, smoothing length)
   delta: 0.1          # density diffusion (Fourtakas et al. 2019); 0 is the slides' scheme
   kappa: 10.0
   alpha: 0.01
   eps: 0.5
   cfl: 0.2
-  shepard_every: 0     # density diffusion replaces the slides' Shepard filter (README)
+  shepard_every: 0     # density diffusion replaces the slides' Shepard filter (docs/method.md, density diffusion)
 
 tank:
   length: 2.0

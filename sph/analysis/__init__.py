@@ -1,1 +1,1 @@
-"""Analysis of probe output: dam-break front, still-water checks, waves (DESIGN 5)."""
+"""Analysis of probe output: dam-break front, still-water checks, waves."""

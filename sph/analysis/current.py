@@ -1,4 +1,4 @@
-"""Current-alone metrics (issue 4, DESIGN 5): the velocity profile at x = 3L against the
+"""Current-alone metrics: the velocity profile at x = 3L against the
 target U, the flux, the particle count, the density near the openings, the surface level.
 
 Depth mean: the mean of the probes u_z0.03 ... u_z0.27 (nine equal slices of 0.03 m centred

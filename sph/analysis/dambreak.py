@@ -1,7 +1,7 @@
 """Dam-break surge front against Koshizuka and Oka (1996).
 
 Non-dimensional time T = t sqrt(2 g / a) and front position Z = x_front / a, with a the
-column width and x measured from the wall behind the column (DESIGN, issue 2).
+column width and x measured from the wall behind the column.
 """
 from __future__ import annotations
 

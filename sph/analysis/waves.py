@@ -1,4 +1,4 @@
-"""Wave analysis (DESIGN 5): harmonic fits, wavelength from gauge phases, three-gauge
+"""Wave analysis: harmonic fits, wavelength from gauge phases, three-gauge
 reflection analysis, velocity-probe statistics.
 
 Harmonic fit over a window: eta(t) ~ a0 + sum_{n=1,2} (a_n cos n omega t + b_n sin n omega t),
@@ -27,7 +27,7 @@ def harmonic_fit(t, y, omega, n_harm=2, slow_degree=0):
     read as part of the first harmonic. A plain mean (degree 0) over whole periods reads a
     trend b t as a first harmonic of amplitude 2 b / omega; the paddle's slow motion in the
     current scenes is enough for that to be up to 20 % of its stroke in a 4 s window
-    (README "Currents", docs/validation/session15_2026-12-17). The returned mean is then the
+    (docs/notes/paddle-stroke-fit.md). The returned mean is then the
     polynomial's value at the middle of the window."""
     t = np.asarray(t, float)
     y = np.asarray(y, float)
@@ -170,7 +170,7 @@ def fit_window(ds, gauge_ids, omega, t0, t1):
 
 def wave_metrics(ds, H, T, d, U=0.0, gauge="g_3L",
                  array=("g_3L", "g_3L+L/10", "g_3L+L/4"), x_range=(0.9, 4.5)):
-    """The error metrics of a wave run (DESIGN 5) against Fenton theory at (H, T, d, U)."""
+    """The error metrics of a wave run against Fenton theory at (H, T, d, U)."""
     omega = 2 * math.pi / T
     fen = theory.FentonCurrent(H, T, d, U)
     rows = [r for r in gauge_harmonics(ds, T, d, U) if np.isfinite(r["H1"])]

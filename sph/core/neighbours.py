@@ -8,8 +8,8 @@ are the ``2 W + 1`` slices ``cell_start[col * nz + cz - W] : cell_start[col * nz
 1]``, one per column, with W = CELLS_PER_SUPPORT. Column-major rather than row-major
 because a sweep up a column then reads each neighbouring column as one stream that only
 moves forward: in a deep tank (bench, 10^6 particles, 362 rows of cells) the symmetric
-pass ran 1.42 times faster than with rows (same call, 2 threads; 1.15 at 10^5 particles;
-session 11). Cells of side h with a 5 x 5 window test 50
+pass ran 1.42 times faster than with rows (same call, 2 threads; 1.15 at 10^5 particles).
+Cells of side h with a 5 x 5 window test 50
 candidates per particle at h = 1.414 dp where cells of side 2h with 3 x 3 test 72, for the
 same ~25 neighbours; at 10^5 particles the pair pass went from 20.2 to 12.7 ms per step
 (2 threads, this machine).

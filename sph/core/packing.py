@@ -1,7 +1,7 @@
 """Packing relaxation (``physics.packing_tau`` > 0; off by default): the kernels behind
 ``Simulation.relax_packing``.
 
-Why (issue 4, README "Currents"): continuity keeps rho_i - sum_j m W_ij of a particle
+Why (docs/method.md, packing relaxation): continuity keeps rho_i - sum_j m W_ij of a particle
 constant only up to the density diffusion and the time integration; over tens of seconds
 the particles' packing drifts away from what their density says (dp = 0.02 m, 25 s: the
 kernel sum moved 4.6 kg/m^3 against the density with the diffusion off). The fluid that

@@ -1,4 +1,4 @@
-"""Parts of a scene: each is one module with the same few hooks (DESIGN 3.7).
+"""Parts of a scene: each is one module with the same few hooks (docs/parts.md).
 
 A part is listed under ``parts:`` in the scene; the solver calls the hooks of the parts
 present, in a fixed order, and pays nothing for the parts a scene does not list.

@@ -1,4 +1,4 @@
-"""Current generator: inclined inlet/outlet channels under the bed with recycling (DESIGN 3.5;
+"""Current generator: inclined inlet/outlet channels under the bed with recycling (docs/parts.md;
 slides "Current generation", after Federico et al. 2012).
 
 Layout (s = sign U). Two openings in the bed, each ``n_col`` lattice columns wide (the width
@@ -16,7 +16,7 @@ Ramp: zeta = t / t0 for t <= t0, t0 = (|U| / D) (c0 / g)^2 (``ramp: slides``) or
 long-wave sloshing period of the tank, 2 L_tank / sqrt(g d) (``ramp: seiche``, which leaves no
 seiche behind: ``seiche_period``), unless ``ramp_time`` is given.
 
-Recycling, reading (b) of DESIGN 3.5: real particles in both buffers; an outlet buffer
+Recycling: real particles in both buffers; an outlet buffer
 particle that leaves the buffer's bottom (z < -n_b dp) is moved to the inlet buffer's bottom
 at the same depth, x' = x - (x_out - x_in + 2 s n_b dp / tan theta), z' = z. Chosen over the
 periodic-image reading (a) because it keeps every particle a real particle that the cell

@@ -1,4 +1,4 @@
-"""Piston wavemaker with active absorption (DESIGN 3.3; slides "Wave making").
+"""Piston wavemaker with active absorption (the slides' "Wave making"; docs/parts.md).
 
 A column of wall particles (kind ``paddle``) with its face at x = X_w(t) moves with
 

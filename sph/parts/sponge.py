@@ -1,4 +1,4 @@
-"""Sponge layer (DESIGN 3.4; slides "Wave absorbing").
+"""Sponge layer (the slides' "Wave absorbing"; docs/parts.md).
 
 For fluid particles with x_s < x < x_s + l_s the momentum equation gains
     -mu_s (u_i - u_target),   mu_s = alpha_s (x - x_s) / l_s   [1/s]
