@@ -206,3 +206,4 @@ convergence:
   wave_following_current: [wave_following_current_dp002, wave_following_current_dp015, wave_following_current]
   wave_opposing_current: [wave_opposing_current_dp002, wave_opposing_current_dp015, wave_opposing_current]
 effective_region: {H_tol: 0.1}
+publish: docs/validation/full

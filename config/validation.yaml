@@ -10,3 +10,4 @@ scenes:
   wave_following_current: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.01}
   wave_opposing_current: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.01}
 effective_region: {H_tol: 0.1}
+publish: docs/validation/tier

@@ -11,5 +11,6 @@ for f in snakemake.input:  # noqa: F821
     rows.append({"run": Path(f).parent.name, "scene": s["scene"], "dp_m": s["dp_m"],
                  "particles": s["particles"], "steps": s["steps"],
                  "simulated_s": s["simulated_time_s"], "wall_s": s["wall_seconds"],
-                 "particle_steps_per_s": s["particle_steps_per_s"], "threads": s["threads"]})
+                 "particle_steps_per_s": s["particle_steps_per_s"], "threads": s["threads"],
+                 "engine": s.get("sph_source_hash")})
 pd.DataFrame(rows).to_csv(snakemake.output.csv, index=False)  # noqa: F821

@@ -1,0 +1,341 @@
+"""Publish a workflow's results into docs/ and write the README's tables from them.
+
+    python workflow/scripts/publish.py copy RESULTS DEST --config CONFIG   tables, figures, MANIFEST.json
+    python workflow/scripts/publish.py readme                              README.md and docs/validation/README.md
+    python workflow/scripts/publish.py check                               exit 1 if either differs from what readme writes
+
+``copy`` takes the tables and figures a workflow made under RESULTS (``results/validation``
+for the validation tier) and writes them under DEST (``docs/validation/tier``), with a
+``MANIFEST.json`` naming the engine every run was made with. ``readme`` reads only what was
+published (``docs/validation/``) and rewrites the blocks of README.md between the markers
+``<!-- generated:NAME begin ... -->`` and ``<!-- generated:NAME end -->``, and the whole of
+``docs/validation/README.md``. Nothing in those blocks is typed by hand: change a published
+table, run ``readme``, and the README changes. The Snakemake rules ``publish`` and
+``readme`` run these (docs/workflow.md).
+"""
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import math
+import platform
+import re
+import shutil
+import sys
+from datetime import datetime, timezone
+from importlib import metadata
+from pathlib import Path
+
+import pandas as pd
+import yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+TIER = ROOT / "docs" / "validation" / "tier"
+FULL = ROOT / "docs" / "validation" / "full"
+CRITERIA = ROOT / "config" / "criteria.yaml"
+VALIDATION_PAGE = ROOT / "docs" / "validation" / "README.md"
+README = ROOT / "README.md"
+
+# the scenes of the summary, in the order a reader meets them, with the headline metric
+SCENES = [
+    ("still_water", "still_water", "p_rms_rel", "pressure RMS error (max over probes)"),
+    ("dam_break", "dam_break", "rel_error", "surge front error, T <= 1.5 (max)"),
+    ("wave_alone", "waves", "H_rel_error", "H at 3L"),
+    ("current_alone", "currents", "u_mean_nrmse", "profile NRMSE at 3L"),
+    ("wave_following_current", "waves", "H_rel_error", "H at 3L"),
+    ("wave_opposing_current", "waves", "H_rel_error", "H at 3L"),
+]
+PACKAGES = ["numpy", "numba", "pandas", "xarray", "netCDF4", "matplotlib", "raschii", "scipy",
+            "snakemake"]
+
+
+# ---------------------------------------------------------------- copy (publish)
+
+def _sha(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()[:16]
+
+
+def copy(results: Path, dest: Path, config: Path) -> dict:
+    """Copy RESULTS/tables and RESULTS/figures into DEST and write DEST/MANIFEST.json."""
+    results, dest = Path(results), Path(dest)
+    summaries = sorted((results / "runs").glob("*/summary.json"))
+    if not summaries:
+        raise SystemExit(f"publish: no runs under {results}/runs")
+    runs = {}
+    for s in summaries:
+        d = json.loads(s.read_text())
+        runs[s.parent.name] = {
+            "engine": d.get("sph_source_hash"), "dp_m": d.get("dp_m"),
+            "particles": d.get("particles"), "steps": d.get("steps"),
+            "simulated_s": d.get("simulated_time_s"), "wall_s": d.get("wall_seconds"),
+            "threads": d.get("threads")}
+    engines = sorted({r["engine"] for r in runs.values()})
+    if len(engines) != 1:
+        raise SystemExit(f"publish: the runs under {results} come from {len(engines)} engines "
+                         f"({', '.join(map(str, engines))}); rerun them with one")
+    tmp = dest.with_name(dest.name + ".tmp")
+    if tmp.exists():
+        shutil.rmtree(tmp)
+    for sub, pattern in (("tables", "*.csv"), ("tables", "*.md"), ("figures", "*.png")):
+        (tmp / sub).mkdir(parents=True, exist_ok=True)
+        for f in sorted((results / sub).glob(pattern)):
+            shutil.copy2(f, tmp / sub / f.name)
+    manifest = {
+        "engine": engines[0],
+        "config": str(Path(config)), "config_sha256": _sha(Path(config)),
+        "published_utc": datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
+        "machine": {"system": platform.system(), "machine": platform.machine(),
+                    "processor": platform.processor(), "python": platform.python_version()},
+        "packages": {p: _version(p) for p in PACKAGES},
+        "wall_s_total": round(sum(r["wall_s"] or 0.0 for r in runs.values()), 1),
+        "runs": runs,
+    }
+    (tmp / "MANIFEST.json").write_text(json.dumps(manifest, indent=1) + "\n")
+    if dest.exists():
+        shutil.rmtree(dest)
+    tmp.rename(dest)
+    return manifest
+
+
+def _version(pkg):
+    try:
+        return metadata.version(pkg)
+    except metadata.PackageNotFoundError:
+        return None
+
+
+# ---------------------------------------------------------------- formatting
+
+def pct(x, signed=True, digits=2):
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "n/a"
+    return f"{100 * x:+.{digits}f} %" if signed else f"{100 * x:.{digits}f} %"
+
+
+def md_table(header, rows, align=None):
+    align = align or ["---"] + ["---:"] * (len(header) - 1)
+    out = ["| " + " | ".join(header) + " |", "|" + "|".join(align) + "|"]
+    out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    return "\n".join(out)
+
+
+def _read(folder: Path, name: str):
+    p = folder / "tables" / name
+    return pd.read_csv(p) if p.is_file() else None
+
+
+def _manifest(folder: Path):
+    p = folder / "MANIFEST.json"
+    return json.loads(p.read_text()) if p.is_file() else None
+
+
+def _scene_description(scene: str) -> str:
+    raw = yaml.safe_load((ROOT / "config" / "scenes" / f"{scene}.yaml").read_text())
+    return str(raw.get("description", scene))
+
+
+# ---------------------------------------------------------------- the checks
+
+def checks(folder: Path, criteria: dict):
+    """Rows (scene, check, value, tolerance, passed) from a published folder's tables."""
+    rows = []
+    sw, runs = _read(folder, "still_water.csv"), _read(folder, "runs.csv")
+    if sw is not None:
+        dp = float(runs.set_index("run").loc["still_water", "dp_m"]) if runs is not None else 0.01
+        deep = sw[(0.30 - sw["z_m"]) >= 2 * 2.0 * dp]   # h = 2 dp in still_water.yaml
+        for key, c in criteria["still_water"].items():
+            v = deep[c["column"]].abs().max() if c["reduce"] == "max_abs" else deep[c["column"]].max()
+            rows.append(("still_water", c["label"], _fmt(v, c), _tol(c), v <= c["max"]))
+    db = _read(folder, "dam_break_front.csv")
+    if db is not None:
+        for key, c in criteria["dam_break"].items():
+            sel = db
+            if "T_max" in c:
+                sel = db[db["T"] <= c["T_max"]]
+            if "T_min" in c:
+                sel = db[db["T"] > c["T_min"]]
+            v = float(sel[c["column"]].abs().max()) if len(sel) else float("nan")
+            ok = (v <= c["max"]) if "max" in c else None
+            rows.append(("dam_break", c["label"], pct(v, signed=False, digits=1), _tol(c), ok))
+    for table, kind in (("waves.csv", "waves"), ("currents.csv", "currents")):
+        df = _read(folder, table)
+        if df is None:
+            continue
+        for scene in [s for s, t, _, _ in SCENES if t == kind]:
+            if scene not in set(df["run"]):
+                continue
+            r = df.set_index("run").loc[scene]
+            for col, c in criteria[kind].items():
+                v = float(r[col])
+                ok = (abs(v) <= c["max"]) if "max" in c else (v >= c["min"])
+                rows.append((scene, c["label"], _fmt(v, c), _tol(c), ok))
+    return rows
+
+
+def _fmt(v, c):
+    if c.get("unit") == "m/s":
+        return f"{v:.2e} m/s"
+    if c.get("unit") == "m":
+        return f"{1000 * v:.2f} mm"
+    if c.get("relative", True) is False:
+        return f"{v:.4f}"
+    return pct(v, signed=c["reduce"] == "abs", digits=2)
+
+
+def _tol(c):
+    if "max" in c:
+        if c.get("unit") == "m/s":
+            return f"< {c['max']:.0e} m/s"
+        if c.get("unit") == "m":
+            return f"within {1000 * c['max']:g} mm"
+        if c.get("relative", True) is False:
+            return f"<= {c['max']:g}"
+        return f"within {100 * c['max']:g} %"
+    if "min" in c:
+        return f">= {c['min']:g}"
+    return "shown"
+
+
+def _mark(ok):
+    return "n/a" if ok is None else ("pass" if ok else "**fail**")
+
+
+# ---------------------------------------------------------------- the blocks
+
+def block_summary(folder, criteria):
+    man = _manifest(folder)
+    rows = [(s, chk, v, tol, _mark(ok)) for s, chk, v, tol, ok in checks(folder, criteria)]
+    head = (f"Validation tier, engine `{man['engine']}` (`{man['config']}`, "
+            f"{man['wall_s_total'] / 60:.0f} min of simulation on 2 cores). "
+            "Targets are theory or the digitised dam-break measurement; no Umeyama "
+            "measurement is shown anywhere.\n\n") if man else ""
+    return head + md_table(["scene", "check", "value", "tolerance", ""], rows,
+                           ["---", "---", "---:", "---:", "---"])
+
+
+def block_scenes(folder, criteria):
+    runs = _read(folder, "runs.csv")
+    waves, currents = _read(folder, "waves.csv"), _read(folder, "currents.csv")
+    sw, db = _read(folder, "still_water.csv"), _read(folder, "dam_break_front.csv")
+    rows = []
+    for scene, table, col, what in SCENES:
+        if runs is None or scene not in set(runs["run"]):
+            continue
+        r = runs.set_index("run").loc[scene]
+        if table == "waves":
+            v = pct(float(waves.set_index("run").loc[scene, col]))
+        elif table == "currents":
+            v = pct(float(currents.set_index("run").loc[scene, col]), signed=False)
+        elif table == "still_water":
+            deep = sw[(0.30 - sw["z_m"]) >= 2 * 2.0 * float(r["dp_m"])]
+            v = pct(float(deep[col].abs().max()), signed=False)
+        else:
+            v = pct(float(db[db["T"] <= 1.5][col].abs().max()), signed=False, digits=1)
+        rows.append((f"`{scene}`", _scene_description(scene), f"{float(r['dp_m']):g} m",
+                     f"{float(r['wall_s']) / 60:.1f} min", f"{what}: {v}"))
+    return md_table(["scene", "what it reproduces", "dp", "wall time, 2 cores", "headline error"],
+                    rows, ["---", "---", "---:", "---:", "---"])
+
+
+def block_performance(folder, criteria):
+    runs = _read(folder, "runs.csv")
+    if runs is None:
+        return "(no runs published)"
+    rows = []
+    for _, r in runs.iterrows():
+        rows.append((f"`{r['run']}`", f"{int(r['particles']):,}".replace(",", " "),
+                     f"{int(r['steps']):,}".replace(",", " "), f"{float(r['simulated_s']):.0f}",
+                     f"{float(r['wall_s']):.0f}", f"{float(r['wall_s']) / float(r['simulated_s']):.1f}",
+                     f"{float(r['particle_steps_per_s']) / 1e6:.2f}"))
+    return md_table(["run", "particles", "steps", "simulated [s]", "wall [s]",
+                     "wall s per simulated s", "M particle-steps/s"], rows)
+
+
+BLOCKS = {"summary": block_summary, "scenes": block_scenes, "performance": block_performance}
+
+
+def render_readme(text: str, folder=TIER, criteria=None) -> str:
+    criteria = criteria or yaml.safe_load(CRITERIA.read_text())
+    for name, fn in BLOCKS.items():
+        pat = re.compile(rf"(<!-- generated:{name} begin[^>]*-->\n)(.*?)(<!-- generated:{name} end -->)",
+                         re.S)
+        if not pat.search(text):
+            raise SystemExit(f"publish: README.md has no generated:{name} block")
+        body = fn(folder, criteria)
+        text = pat.sub(lambda m: m.group(1) + body + "\n" + m.group(3), text)
+    return text
+
+
+def render_validation_page(folder=TIER, full=FULL, criteria=None) -> str:
+    criteria = criteria or yaml.safe_load(CRITERIA.read_text())
+    man = _manifest(folder)
+    out = ["# Validation results", "",
+           "Written by `workflow/scripts/publish.py readme` from the files in this folder; "
+           "do not edit by hand (docs/workflow.md, publishing).", ""]
+    if man:
+        out += ["## The validation tier", "",
+                f"Engine `{man['engine']}`, config `{man['config']}` (sha256 "
+                f"`{man['config_sha256']}`), published {man['published_utc']}, "
+                f"{len(man['runs'])} runs, {man['wall_s_total'] / 60:.0f} min of simulation "
+                f"on 2 cores. Files: [`tier/`](tier/), [`MANIFEST.json`](tier/MANIFEST.json).", "",
+                block_summary(folder, criteria), "", "### Cost", "",
+                block_performance(folder, criteria), ""]
+        figs = sorted((folder / "figures").glob("*.png"))
+        if figs:
+            out += ["### Figures", ""]
+            out += [f"- [`{f.name}`](tier/figures/{f.name})" for f in figs]
+            out.append("")
+        out += ["Every curve labelled theory is theory (linear, Stokes 2 or Fenton through "
+                "raschii, plus U on a current); the dam-break reference is the digitised "
+                "measurement of Koshizuka and Oka (1996). No Umeyama measurement is available, "
+                "and none is shown.", ""]
+    fman = _manifest(full)
+    if fman or (full / "tables").is_dir():
+        eng = fman["engine"] if fman else "unknown"
+        out += ["## The full reproduction", "",
+                f"`config/config.yaml`: the convergence series, the θ × D sweep, the absorption "
+                f"modes, the long current runs and the hard cases. Engine `{eng}`"
+                + (" (an earlier engine than the tier's: these tables are kept until the "
+                   "full reproduction is rerun at the tier's engine)"
+                   if man and fman and fman["engine"] != man["engine"] else "") + ".", ""]
+        for t in sorted((full / "tables").glob("*.md")):
+            out.append(f"- [`{t.name}`](full/tables/{t.name})")
+        out.append("")
+        figs = sorted((full / "figures").glob("*.png"))
+        if figs:
+            out += ["Figures: " + ", ".join(f"[`{f.stem}`](full/figures/{f.name})" for f in figs), ""]
+    return "\n".join(out).rstrip() + "\n"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    c = sub.add_parser("copy")
+    c.add_argument("results")
+    c.add_argument("dest")
+    c.add_argument("--config", required=True)
+    sub.add_parser("readme")
+    sub.add_parser("check")
+    a = ap.parse_args(argv)
+    if a.cmd == "copy":
+        m = copy(Path(a.results), Path(a.dest), Path(a.config))
+        print(f"published {len(m['runs'])} runs of engine {m['engine']} to {a.dest}")
+        return 0
+    new_readme = render_readme(README.read_text())
+    new_page = render_validation_page()
+    if a.cmd == "readme":
+        README.write_text(new_readme)
+        VALIDATION_PAGE.write_text(new_page)
+        print("wrote README.md and docs/validation/README.md")
+        return 0
+    stale = [p.name for p, new in ((README, new_readme), (VALIDATION_PAGE, new_page))
+             if not p.is_file() or p.read_text() != new]
+    if stale:
+        print(f"stale: {', '.join(stale)}; run `python workflow/scripts/publish.py readme`")
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
