@@ -55,12 +55,16 @@ def _code_of(src: str) -> str:
                 and isinstance(body[0].value, ast.Constant)
                 and isinstance(body[0].value.value, str)):
             node.body = body[1:] or [ast.Pass()]
+        # the help text of a scene key (``doc=`` in sph/config.py and the parts' schemas)
+        if isinstance(node, ast.keyword) and node.arg == "doc":
+            node.value = ast.Constant("")
     return ast.dump(tree, include_attributes=False)
 
 
 def code_digest(skip=lambda rel: False, root=None) -> str:
     """SHA-256 (16 hex digits) over the code of the package's .py files: their paths and
-    parsed syntax trees, without comments, docstrings or line numbers. Editing the prose of
+    parsed syntax trees, without comments, docstrings, the scene keys' help texts (``doc=``)
+    or line numbers. Editing the prose of
     ``sph/`` leaves it unchanged; changing any statement, name or constant changes it. This
     is the engine hash that names a run (:func:`sph.output.source_hash`)."""
     h = hashlib.sha256()

@@ -163,7 +163,7 @@ SCHEMA = Dict({
         "h_over_dp": Num(2.0, 1.2, 3.0,
                          doc="smoothing length h / dp (2.0: still water measured at rest; 2.5 "
                              "in the wave-alone scenes, fewer neighbours over-damp waves; "
-                             "the slides' 1.7 drifts; see README)"),
+                             "the slides' 1.7 drifts; docs/method.md)"),
         "kappa": Num(10.0, 5.0, 40.0, doc="c0 = kappa sqrt(g depth_ref)"),
         "depth_ref": Num(None, 0.0, 100.0, lo_open=True, nullable=True,
                          doc="depth for c0 [m]; null: the fluid block's depth"),
@@ -204,8 +204,8 @@ SCHEMA = Dict({
                            doc="relaxation time [s] of the interior density toward a uniform "
                                "kernel sum C = sum_j (m / rho_j) W_ij (0: off, the default): "
                                "rho_i *= 1 + (C_i - mean C) dt / tau where no particle within "
-                               "2h has C < physics.packing_surface_c (README 'Currents': it "
-                               "keeps the current from stratifying)"),
+                               "2h has C < physics.packing_surface_c (docs/method.md, packing "
+                               "relaxation: it keeps the current from stratifying)"),
         "packing_surface_tau": Num(0.0, 0.0, 1.0e4,
                                    doc="relaxation time [s] near the free surface (0: off): "
                                        "rho *= 1 + A dt / tau with A the mean C of the "

@@ -31,15 +31,21 @@ from .probes import DIAG_VARS
 _SRC = Path(__file__).resolve().parent
 
 
+# what reads or presents a run but does not compute one: the analysis, the benchmark, the
+# command line (it only builds the scene config, which every output records), and the tools
+# that turn outputs into other formats or print the key schema
+NOT_ENGINE = ("bench.py", "cli.py", "__main__.py", "export.py", "schema.py")
+
+
 def _not_engine(rel: str) -> bool:
-    return rel.startswith("analysis/") or rel == "bench.py"
+    return rel.startswith("analysis/") or rel in NOT_ENGINE
 
 
 def source_hash(root=None) -> str:
     """The engine hash: the code (not the comments) of the .py files that decide a
     simulation's result, so the workflow reruns the simulations when it changes. That is
     everything in ``sph/`` except the analysis (``sph/analysis/``, rerun through its own
-    rules) and the benchmark (``sph/bench.py``)."""
+    rules) and the modules of ``NOT_ENGINE``."""
     return code_digest(_not_engine, root)
 
 

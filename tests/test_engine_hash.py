@@ -35,9 +35,26 @@ def test_a_changed_constant_changes_the_engine_hash(tmp_path):
     assert source_hash(dst) != h0
 
 
-def test_the_analysis_is_not_part_of_the_engine(tmp_path):
+def test_the_analysis_and_the_command_line_are_not_part_of_the_engine(tmp_path):
     dst = _copy(tmp_path)
     h0 = source_hash(dst)
-    f = dst / "analysis" / "waves.py"
-    f.write_text(f.read_text() + "\nEXTRA = 1\n")
+    for rel in ("analysis/waves.py", "cli.py", "bench.py"):
+        f = dst / rel
+        f.write_text(f.read_text() + "\nEXTRA = 1\n")
     assert source_hash(dst) == h0
+    f = dst / "solver.py"
+    f.write_text(f.read_text() + "\nEXTRA = 1\n")
+    assert source_hash(dst) != h0
+
+
+def test_a_scene_keys_help_text_is_prose(tmp_path):
+    dst = _copy(tmp_path)
+    h0 = source_hash(dst)
+    f = dst / "config.py"
+    src = f.read_text()
+    assert 'doc="particle spacing [m]"' in src
+    f.write_text(src.replace('doc="particle spacing [m]"', 'doc="spacing of the lattice [m]"'))
+    assert source_hash(dst) == h0
+    f.write_text(src.replace('Num(0.01, 0.001, 0.1, lo_open=True, doc="particle spacing [m]")',
+                             'Num(0.02, 0.001, 0.1, lo_open=True, doc="particle spacing [m]")'))
+    assert source_hash(dst) != h0

@@ -59,7 +59,7 @@ SCHEMA = Dict({
                 doc="start-up ramp length t0 when ramp_time is null. slides: "
                     "(|U|/D)(c0/g)^2; seiche: one long-wave sloshing period of the tank, "
                     "2 tank.length / sqrt(g d): a linear ramp that long leaves no seiche "
-                    "behind (use with rigid_lid false; README \"Currents\")"),
+                    "behind (use with rigid_lid false; docs/parts.md, start-up)"),
     "ramp_time": Num(None, 0.0, 100.0, nullable=True,
                      doc="start-up ramp t0 [s]; null: as parts.current.ramp says"),
     "rigid_lid": Bool(True, doc="hold w = 0 in the top lid_layers during the ramp"),

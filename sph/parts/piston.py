@@ -18,7 +18,7 @@ term acts on X_w less its slow part, and D_ev is evaluated at the gauge distance
 D_ev(x_g) = sum_n c_n exp(-k_n x_g). The absorbing laws also creep with the Stokes-drift flux,
 the set-down under the returning wave group and any gauge bias; a slow restoring term
 -Xbar/tau_d (tau_d = ``drift_periods`` T) and a hard stroke limit bound X_w. The gauge's own
-slow mean is taken out of eta_w (the tank's still-water level creeps, README). The mean
+slow mean is taken out of eta_w (the tank's still-water level creeps: docs/parts.md). The mean
 paddle position is written to probes.nc (``paddle_x_mean``).
 
 ``slow_filter`` says how "slow part" and "slow mean" are taken:

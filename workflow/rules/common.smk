@@ -6,7 +6,7 @@ sys.path.insert(0, str(Path(workflow.basedir)))
 from sph.output import source_hash  # noqa: E402
 
 RESULTS = config["results"]
-SPH_HASH = source_hash()  # simulation code only (sph/ less sph/analysis/ and sph/bench.py)
+SPH_HASH = source_hash()  # the engine hash: the code that computes a run (sph.output.source_hash)
 # analysis code and theory: rules that use them list them as inputs, so editing them reruns
 # the analyses and figures, not the simulations
 ANALYSIS_CODE = sorted(str(p) for p in Path("sph/analysis").glob("*.py")) + ["sph/theory.py"]
