@@ -1,4 +1,4 @@
-"""Current generator (issue 4): layout, refusals, and a coarse current-alone run.
+"""Current generator: layout, refusals, and a coarse current-alone run.
 
 The run (dp = 0.02 m, 4 s) must carry the flux it is asked for: the recycled volume matches
 U d t, the particle count is exact, and the depth-mean velocity at x = 3L has the sign and the
@@ -149,7 +149,7 @@ def _current(sim):
 
 def test_ramp_is_linear_to_t0_and_t0_is_what_the_key_says():
     k_slides = _current(build(**{"parts.current.ramp": "slides"}))
-    # the slides' t0 = (|U| / D) (c0 / g)^2 with c0 = 10 sqrt(g d) (DESIGN 3.5: 0.82 s)
+    # the slides' t0 = (|U| / D) (c0 / g)^2 with c0 = 10 sqrt(g d) (0.82 s at the Umeyama conditions)
     assert k_slides.t0 == pytest.approx(0.08 / 0.3 * (10 * np.sqrt(9.81 * 0.3) / 9.81) ** 2,
                                         rel=1e-9)
     k_seiche = _current(build(**{"parts.current.ramp": "seiche"}))

@@ -1,4 +1,4 @@
-"""Packing relaxation and the hydrostatic lattice (issue 4, README "Currents").
+"""Packing relaxation and the hydrostatic lattice (docs/method.md, packing relaxation).
 
 Unit tests on a still tank (dp = 0.02 m, h = 2.5 dp): the relaxation must move density toward
 a uniform kernel sum C = sum_j (m / rho_j) W_ij with the right sign, keep the interior's mean

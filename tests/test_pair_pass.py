@@ -1,4 +1,4 @@
-"""The symmetric pair pass gives the gather pass's rates (issue 6).
+"""The symmetric pair pass gives the gather pass's rates.
 
 Both passes run on the same particle state, taken after 40 steps of a scene, so that the
 particles are off the lattice and every kind is present: fluid, wall, paddle, inlet and

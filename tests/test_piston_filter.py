@@ -1,4 +1,4 @@
-"""The paddle's slow-part filter (issue 3, drift guard).
+"""The paddle's slow-part filter (the drift guard).
 
 The absorbing laws need the slow part of X_w (the D_ev term acts on X_w less it) and of the
 gauge signal (its mean is not a wave). Taken with a first-order high-pass over 2.5 T, a slow

@@ -1,4 +1,4 @@
-"""Property-based check of input handling (issue 7): every random scene is either refused
+"""Property-based check of input handling: every random scene is either refused
 before it runs, with a message that names a scene key, or it runs a few steps without NaN.
 """
 import math

@@ -1,4 +1,4 @@
-"""Runs that lose nothing (issue 7): a run killed by SIGKILL leaves no output that looks
+"""Runs that lose nothing: a run killed by SIGKILL leaves no output that looks
 complete, and ``run --resume`` continues from its last checkpoint to the same probe series
 as an uninterrupted run."""
 import json

@@ -1,4 +1,4 @@
-"""Short, coarse versions of the engine's validation scenes (issue 2).
+"""Short, coarse versions of the engine's validation scenes.
 
 Each asserts numbers that a broken method fails: a wrong pressure sign or kernel gradient
 blows the tank up or lets it sag, missing gravity leaves the dam standing, a leaking wall

@@ -1,4 +1,4 @@
-"""Wave analysis on synthetic signals with known answers (DESIGN 5)."""
+"""Wave analysis on synthetic signals with known answers."""
 import math
 
 import numpy as np
@@ -96,7 +96,7 @@ def test_velocity_stats_crest_trough_and_mean():
 
 def test_harmonic_fit_slow_terms_take_a_drift_out_of_the_first_harmonic():
     """A paddle stroke of 16 mm riding on a drift of 4.6 mm/s (the current scenes' slow
-    paddle motion, session 15): the plain mean reads the drift as 2 b / omega of first
+    paddle motion): the plain mean reads the drift as 2 b / omega of first
     harmonic; a linear slow term reads the stroke."""
     t = np.arange(8.0, 12.0, 0.025)
     b = 0.0046

@@ -1,4 +1,4 @@
-"""A coarse wave-alone run: the piston must make the wave it is asked for (issue 3).
+"""A coarse wave-alone run: the piston must make the wave it is asked for.
 
 dp = 0.02 m is H/dp = 1.2, far too coarse for the 5 % target (waves decay along the tank at
 this resolution), so the height tolerance is wide; but a transfer function off by Q or Q^2,

@@ -1,4 +1,4 @@
-"""WCSPH rates of change: the slides' scheme (He et al. 2017), DESIGN section 3.1.
+"""WCSPH rates of change: the slides' scheme (He et al. 2017); docs/method.md.
 
 Continuity   d rho_i/dt = sum_j m v_ij . grad_i W_ij,  v = u + XSPH velocity of the last
              drift (physics.xsph_continuity; u alone when off, the slides' form)

@@ -1,5 +1,5 @@
 rule analyse_wave:
-    """Error metrics of one wave run against Fenton theory (DESIGN 5)."""
+    """Error metrics of one wave run against Fenton theory."""
     input:
         code=ANALYSIS_CODE,
         probes=f"{RESULTS}/runs/{{scene}}/probes.nc",

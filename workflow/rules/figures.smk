@@ -67,7 +67,7 @@ rule figure_current:
 
 rule figure_current_steady:
     """Long current runs: depth mean and top probe at 3L against time, profiles by 10 s
-    window, and their drift (issue 4, criterion 3)."""
+    window, and their drift."""
     input:
         code=ANALYSIS_CODE,
         probes=expand("{res}/runs/{scene}/probes.nc", res=RESULTS, scene=long_current_runs()),

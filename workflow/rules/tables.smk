@@ -55,7 +55,7 @@ rule table_currents:
 
 
 rule table_stability:
-    """Hard cases (issue 7): NaN, particle count, particles out, density, energy."""
+    """Hard cases: NaN, particle count, particles out, density, energy."""
     input:
         code=ANALYSIS_CODE,
         probes=expand("{res}/runs/{scene}/probes.nc", res=RESULTS, scene=runs_of("stability")),

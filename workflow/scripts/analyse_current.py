@@ -1,4 +1,4 @@
-"""Metrics of one current run (issue 4): velocity profile at x = 3L against the target U."""
+"""Metrics of one current run: velocity profile at x = 3L against the target U."""
 import json
 import sys
 

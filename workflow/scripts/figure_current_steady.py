@@ -1,4 +1,4 @@
-"""Long current runs (issue 4, criterion 3): does the current stay steady?
+"""Long current runs: does the current stay steady?
 
 Figure: per run, the 1 s means of the depth-mean velocity and of the top probe at the nine
 probes at x = 3L against time, and the mean profile there over successive 10 s windows from

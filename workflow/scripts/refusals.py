@@ -1,4 +1,4 @@
-"""Every refusal the engine makes before a run, with the message it gives (issue 7).
+"""Every refusal the engine makes before a run, with the message it gives.
 Each case is a scene plus overrides; the message is what `python -m sph run` prints."""
 import sys
 

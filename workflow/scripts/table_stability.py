@@ -1,4 +1,4 @@
-"""Stability table of the hard cases (issue 7): every run went to its end (the table is built
+"""Stability table of the hard cases: every run went to its end (the table is built
 from finished runs only; a run that blew up writes nothing and fails its rule)."""
 import json
 import sys
