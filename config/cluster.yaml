@@ -5,18 +5,14 @@
 # particle-steps grow as dp^-3 (particles dp^-2, steps dp^-1).
 #   dp = 0.005 m:  ~1.7e10 particle-steps per 20 s run: ~2.4 h on 2 cores, ~0.5 h at 10 M/s
 #   dp = 0.0035 m: ~4.8e10 particle-steps per run:     ~7 h on 2 cores,   ~1.3 h at 10 M/s
-# seven runs in all: ~30 core-hours at this machine's rate per core.
+# the current scenes run their default 30 s, half as long again; seven runs in all: ~30 core-hours at this machine's rate per core.
 results: results/cluster
 threads: 16
 scenes:
   wave_alone_dp0050: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.005, t_end: 20.0}
-  wave_following_current_dp0050: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.005,
-    t_end: 20.0}
-  wave_opposing_current_dp0050: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.005,
-    t_end: 20.0}
+  wave_following_current_dp0050: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.005}
+  wave_opposing_current_dp0050: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.005}
   wave_alone_dp0035: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.0035, t_end: 20.0}
-  wave_following_current_dp0035: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.0035,
-    t_end: 20.0}
-  wave_opposing_current_dp0035: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.0035,
-    t_end: 20.0}
-  current_alone_dp0050: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.005, t_end: 20.0}
+  wave_following_current_dp0035: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.0035}
+  wave_opposing_current_dp0035: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.0035}
+  current_alone_dp0050: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.005}

@@ -64,7 +64,7 @@ def test_seed_law_returns_a_displaced_paddle_to_rest(dp):
 
 @pytest.mark.parametrize("dp", [0.02, 0.01])
 def test_first_order_high_pass_makes_the_slow_loop_grow(dp):
-    # the scheme before 2026-12-15: loop gain 1.03 (dp 0.02) and 1.39 (dp 0.01)
+    # the earlier first-order scheme: loop gain 1.03 (dp 0.02) and 1.39 (dp 0.01)
     x = _quiet_paddle(dp, "first_order")
     assert np.max(np.abs(x[len(x) // 2:])) > 0.03    # a 5 mm kick grows past 30 mm
 

@@ -32,9 +32,9 @@ paddle position is written to probes.nc (``paddle_x_mean``).
       opening) no longer leaks into 2 eta - eta_w as b T / 2, which the gain turns into a
       slow paddle velocity.
   first_order: first-order low-passes, over ``highpass_periods`` T for the D_ev term, over
-      ``gauge_mean_periods`` T for the gauge and over tau_d for Xbar (the scheme before
-      2026-12-15). A slow ramp X' then gives a high-passed offset X' tau_hp, fed back as the
-      paddle velocity gain D_ev tau_hp X': with tau_hp = 2.5 T that loop gain is 1.03 at
+      ``gauge_mean_periods`` T for the gauge and over tau_d for Xbar (the earlier scheme,
+      kept for comparison). A slow ramp X' then gives a high-passed offset X' tau_hp, fed
+      back as the paddle velocity gain D_ev tau_hp X': with tau_hp = 2.5 T that loop gain is 1.03 at
       dp = 0.02 m and 1.39 at dp = 0.01 m (D_ev grows as the gauge nears the face), over 1,
       so the slow motion is unstable and only the restoring term and the stroke limit hold it.
       With the period mean the loop gain is gain D_ev T/2: 0.21 and 0.28.

@@ -18,6 +18,11 @@ ax.plot(T, Z, "-", lw=1.8,
         label=f"SPH (this code), a/dp = {A / ds.attrs['dp_m']:.0f}, h = {ds.attrs['h_m'] / ds.attrs['dp_m']:.2f} dp")
 ax.plot(ref["T"], ref["Z"], "ko", mfc="none", label="measured: Koshizuka and Oka (1996)")
 ax.fill_between(ref["T"], 0.9 * ref["Z"], 1.1 * ref["Z"], color="0.85", label="measured ±10 %")
+ax.plot([0.0, 1.6], [1.0, 4.2], "b:", lw=1.2,
+        label="theory: Ritter's frictionless front, Z = 1 + 2T")
+ax.axvline(1.5, color="0.4", lw=0.8, ls="--")
+ax.text(1.53, 1.15, "criterion: T <= 1.5\nlater: gate and bed friction\nnot modelled "
+        "(docs/notes/dam-break-front.md)", fontsize=7, color="0.3")
 ax.set_xlim(0, 3.5)
 ax.set_ylim(1, 4.2)
 ax.set_xlabel(r"$T = t\,\sqrt{2g/a}$")

@@ -138,39 +138,35 @@ def _scene_description(scene: str) -> str:
 # ---------------------------------------------------------------- the checks
 
 def checks(folder: Path, criteria: dict):
-    """Rows (scene, check, value, tolerance, passed) from a published folder's tables."""
+    """Rows (scene, criterion, value) from a published folder's tables, in SCENES order."""
     rows = []
     sw, runs = _read(folder, "still_water.csv"), _read(folder, "runs.csv")
-    if sw is not None:
-        dp = float(runs.set_index("run").loc["still_water", "dp_m"]) if runs is not None else 0.01
-        deep = sw[(0.30 - sw["z_m"]) >= 2 * 2.0 * dp]   # h = 2 dp in still_water.yaml
-        for key, c in criteria["still_water"].items():
-            v = deep[c["column"]].abs().max() if c["reduce"] == "max_abs" else deep[c["column"]].max()
-            rows.append(("still_water", c["label"], _fmt(v, c), _tol(c), v <= c["max"]))
     db = _read(folder, "dam_break_front.csv")
-    if db is not None:
-        for key, c in criteria["dam_break"].items():
-            sel = db
-            if "T_max" in c:
-                sel = db[db["T"] <= c["T_max"]]
-            if "T_min" in c:
-                sel = db[db["T"] > c["T_min"]]
-            v = float(sel[c["column"]].abs().max()) if len(sel) else float("nan")
-            ok = (v <= c["max"]) if "max" in c else None
-            rows.append(("dam_break", c["label"], pct(v, signed=False, digits=1), _tol(c), ok))
-    for table, kind in (("waves.csv", "waves"), ("currents.csv", "currents")):
-        df = _read(folder, table)
-        if df is None:
-            continue
-        for scene in [s for s, t, _, _ in SCENES if t == kind]:
-            if scene not in set(df["run"]):
-                continue
-            r = df.set_index("run").loc[scene]
-            for col, c in criteria[kind].items():
-                v = float(r[col])
-                ok = (abs(v) <= c["max"]) if "max" in c else (v >= c["min"])
-                rows.append((scene, c["label"], _fmt(v, c), _tol(c), ok))
+    tables = {"waves": _read(folder, "waves.csv"), "currents": _read(folder, "currents.csv")}
+    for scene, table, _, _ in SCENES:
+        if table == "still_water" and sw is not None:
+            dp = float(runs.set_index("run").loc["still_water", "dp_m"]) if runs is not None else 0.01
+            deep = sw[(0.30 - sw["z_m"]) >= 2 * 2.0 * dp]   # h = 2 dp in still_water.yaml
+            for c in criteria["still_water"].values():
+                col = deep[c["column"]]
+                rows.append((scene, c, float(col.abs().max() if c["reduce"] == "max_abs" else col.max())))
+        elif table == "dam_break" and db is not None:
+            for c in criteria["dam_break"].values():
+                sel = db[(db["T"] <= c.get("T_max", 1e9)) & (db["T"] > c.get("T_min", -1e9))]
+                rows.append((scene, c, float(sel[c["column"]].abs().max()) if len(sel) else float("nan")))
+        elif table in tables and tables[table] is not None and scene in set(tables[table]["run"]):
+            r = tables[table].set_index("run").loc[scene]
+            for col, c in criteria[table].items():
+                rows.append((scene, c, float(r[col])))
     return rows
+
+
+def _ok(c, v):
+    if "max" in c:
+        return abs(v) <= c["max"]
+    if "min" in c:
+        return v >= c["min"]
+    return None
 
 
 def _fmt(v, c):
@@ -180,7 +176,7 @@ def _fmt(v, c):
         return f"{1000 * v:.2f} mm"
     if c.get("relative", True) is False:
         return f"{v:.4f}"
-    return pct(v, signed=c["reduce"] == "abs", digits=2)
+    return pct(v, signed=c["reduce"] == "abs" and c.get("signed", True), digits=2)
 
 
 def _tol(c):
@@ -203,15 +199,35 @@ def _mark(ok):
 
 # ---------------------------------------------------------------- the blocks
 
+def block_checks(folder, criteria):
+    """Every check of the tier, one row each (docs/validation/README.md)."""
+    rows = [(s, c["label"], _fmt(v, c), _tol(c), _mark(_ok(c, v)))
+            for s, c, v in checks(folder, criteria)]
+    return md_table(["scene", "check", "value", "tolerance", ""], rows,
+                    ["---", "---", "---:", "---:", "---"])
+
+
 def block_summary(folder, criteria):
+    """One row a scene: each check as value (tolerance), and the verdict (README.md)."""
     man = _manifest(folder)
-    rows = [(s, chk, v, tol, _mark(ok)) for s, chk, v, tol, ok in checks(folder, criteria)]
+    by = {}
+    for s, c, v in checks(folder, criteria):
+        by.setdefault(s, []).append((c, v))
+    rows = []
+    for s, items in by.items():
+        parts = [f"{c['short']}: {_fmt(v, c)}"
+                 + (f" ({_tol(c).replace('within ', '≤ ')})" if "max" in c or "min" in c
+                    else " (shown)") for c, v in items]
+        fails = [c["short"] for c, v in items if _ok(c, v) is False]
+        rows.append((f"`{s}`", "; ".join(parts), "pass" if not fails else
+                     "**fails: " + ", ".join(fails) + "**"))
     head = (f"Validation tier, engine `{man['engine']}` (`{man['config']}`, "
-            f"{man['wall_s_total'] / 60:.0f} min of simulation on 2 cores). "
-            "Targets are theory or the digitised dam-break measurement; no Umeyama "
-            "measurement is shown anywhere.\n\n") if man else ""
-    return head + md_table(["scene", "check", "value", "tolerance", ""], rows,
-                           ["---", "---", "---:", "---:", "---"])
+            f"{man['wall_s_total'] / 60:.0f} min of simulation on 2 cores"
+            + (f", published {man['published_utc'][:10]}" if man.get("published_utc") else "")
+            + "). Targets are theory or, for the dam "
+            "break, the digitised measurement; no Umeyama measurement is shown.\n\n") if man else ""
+    return head + md_table(["scene", "checks: value (tolerance)", "verdict"], rows,
+                           ["---", "---", "---"])
 
 
 def block_scenes(folder, criteria):
@@ -279,7 +295,7 @@ def render_validation_page(folder=TIER, full=FULL, criteria=None) -> str:
                 f"`{man['config_sha256']}`), published {man['published_utc']}, "
                 f"{len(man['runs'])} runs, {man['wall_s_total'] / 60:.0f} min of simulation "
                 f"on 2 cores. Files: [`tier/`](tier/), [`MANIFEST.json`](tier/MANIFEST.json).", "",
-                block_summary(folder, criteria), "", "### Cost", "",
+                block_checks(folder, criteria), "", "### Cost", "",
                 block_performance(folder, criteria), ""]
         figs = sorted((folder / "figures").glob("*.png"))
         if figs:

@@ -1,0 +1,90 @@
+"""The repository's own documents: links resolve, the README stays a front door, and every
+number in its generated tables is the one the published tables say."""
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+DOCS = [ROOT / "README.md", ROOT / "CHANGELOG.md"] + sorted((ROOT / "docs").rglob("*.md"))
+LINK = re.compile(r"!?\[[^\]]*\]\(([^)\s]+)\)")
+
+
+def _links(path):
+    text = path.read_text()
+    text = re.sub(r"```.*?```", "", text, flags=re.S)   # code blocks are not links
+    return [m.group(1) for m in LINK.finditer(text)]
+
+
+@pytest.mark.parametrize("doc", DOCS, ids=lambda p: str(p.relative_to(ROOT)))
+def test_every_relative_link_resolves_to_a_file(doc):
+    bad = []
+    for target in _links(doc):
+        if re.match(r"[a-z]+:", target) or target.startswith("#"):
+            continue
+        rel = target.split("#", 1)[0]
+        if not (doc.parent / rel).exists():
+            bad.append(target)
+    assert not bad, f"{doc.relative_to(ROOT)}: links to missing files: {bad}"
+
+
+def test_the_link_check_finds_a_broken_link(tmp_path):
+    p = tmp_path / "x.md"
+    p.write_text("see [here](missing.md) and [ok](x.md) and [web](https://example.org)\n")
+    missing = [t for t in _links(p) if not re.match(r"[a-z]+:", t)
+               and not (p.parent / t.split("#")[0]).exists()]
+    assert missing == ["missing.md"]
+
+
+def test_readme_is_a_front_door():
+    text = (ROOT / "README.md").read_text()
+    assert len(text) <= 12_000, len(text)
+    history = re.compile("sess" + r"ion ?[0-9]|iss" + r"ue ?[0-9]|DES" + r"IGN [0-9]", re.I)
+    for p in [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md"))]:
+        assert not history.search(p.read_text()), p
+    dated = [d for d in (ROOT / "docs").rglob("*") if d.is_dir()
+             and re.search(r"\d{4}-\d{2}-\d{2}", d.name)]
+    assert not dated, dated
+
+
+def test_readme_test_command_is_what_ci_runs():
+    readme = (ROOT / "README.md").read_text()
+    ci = (ROOT / ".ci" / "run").read_text()
+    cmd = ".venv/bin/python -m pytest -q tests"
+    assert cmd in readme and cmd in ci
+
+
+def test_readme_tables_are_the_published_ones():
+    """README.md and docs/validation/README.md equal what publish.py writes from the
+    published tables (run `python workflow/scripts/publish.py readme` after publishing)."""
+    r = subprocess.run([sys.executable, str(ROOT / "workflow/scripts/publish.py"), "check"],
+                       capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stdout + r.stderr
+
+
+def test_a_changed_published_number_changes_the_readme(tmp_path):
+    """The summary block follows the table it is written from."""
+    import shutil
+
+    sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+    import publish
+
+    tier = tmp_path / "tier"
+    shutil.copytree(ROOT / "docs" / "validation" / "tier", tier)
+    text = (ROOT / "README.md").read_text()
+    before = publish.render_readme(text, folder=tier)
+    waves = tier / "tables" / "waves.csv"
+    lines = waves.read_text().splitlines()
+    head = lines[0].split(",")
+    i = head.index("H_rel_error")
+    for k, line in enumerate(lines[1:], 1):
+        cells = line.split(",")
+        if cells[0] == "wave_alone":
+            cells[i] = "0.0444"
+            lines[k] = ",".join(cells)
+    waves.write_text("\n".join(lines) + "\n")
+    after = publish.render_readme(text, folder=tier)
+    assert after != before
+    assert "+4.44 %" in after and "+4.44 %" not in before
