@@ -1,4 +1,4 @@
-"""Command line: ``python -m sph run | bench | keys``."""
+"""Command line: ``python -m sph run | bench | keys | schema | export | animate``."""
 from __future__ import annotations
 
 import argparse
@@ -107,6 +107,30 @@ def _cmd_keys(a) -> int:
     return 0
 
 
+def _cmd_schema(a) -> int:
+    from .schema import dumps
+    text = dumps()
+    if a.out:
+        Path(a.out).write_text(text)
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
+def _cmd_export(a) -> int:
+    from .export import export_vtk
+    pvd = export_vtk(a.run, a.vtk)
+    print(f"wrote {pvd} (open it in ParaView)")
+    return 0
+
+
+def _cmd_animate(a) -> int:
+    from .export import animate
+    out = animate(a.run, a.out or str(Path(a.run) / f"particles_{a.field}.gif"), a.field, a.fps)
+    print(f"wrote {out}")
+    return 0
+
+
 def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="python -m sph", description=__doc__)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -146,6 +170,19 @@ def parser() -> argparse.ArgumentParser:
     b.set_defaults(func=_cmd_bench)
     k = sub.add_parser("keys", help="list every scene key with its range and default")
     k.set_defaults(func=_cmd_keys)
+    s = sub.add_parser("schema", help="print a JSON Schema of the scene keys (for editors)")
+    s.add_argument("--out", help="write it to this file instead")
+    s.set_defaults(func=_cmd_schema)
+    e = sub.add_parser("export", help="particle snapshots as VTK files and a .pvd collection")
+    e.add_argument("run", help="run folder with particles.nc")
+    e.add_argument("--vtk", required=True, metavar="DIR", help="folder for the .vtu and .pvd")
+    e.set_defaults(func=_cmd_export)
+    m = sub.add_parser("animate", help="an animation of the particles (GIF, or MP4 with ffmpeg)")
+    m.add_argument("run", help="run folder with particles.nc")
+    m.add_argument("--out", help="output .gif or .mp4 (default RUN/particles_FIELD.gif)")
+    m.add_argument("--field", default="u", help="colour by u, w, rho, p or kind (default u)")
+    m.add_argument("--fps", type=int, default=8, help="frames per second")
+    m.set_defaults(func=_cmd_animate)
     return ap
 
 
@@ -157,6 +194,9 @@ def main(argv=None) -> int:
         print(f"error: {e}", file=sys.stderr)
         return 2
     except Exception as e:  # noqa: BLE001 - a failed run says why and writes nothing
+        if a.cmd in ("export", "animate") and isinstance(e, (OSError, ValueError, RuntimeError)):
+            print(f"error: {e}", file=sys.stderr)
+            return 2
         from .solver import SimulationError
         if isinstance(e, SimulationError):
             print(f"error: simulation failed: {e}; no output was written", file=sys.stderr)

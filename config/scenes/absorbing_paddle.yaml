@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../scene.schema.json
 # The paddle's active absorption: the wave-alone tank closed by a wall and no sponge, so all
 # the wall reflects returns to the paddle (--set parts.piston.absorption=...; docs/parts.md).
 name: absorbing_paddle

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../scene.schema.json
 # A current alone at the Umeyama (2011) conditions: d = 0.30 m, U = 0.08 m/s; the paddle stands still (docs/parts.md).
 name: current_alone
 description: Umeyama (2011) current alone, U = 0.08 m/s, d = 0.30 m

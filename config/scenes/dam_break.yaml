@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../scene.schema.json
 # Collapse of a water column, after Koshizuka and Oka (1996), Nucl. Sci. Eng. 123:421-434.
 # Column width a = 0.146 m, height 2a, against the left wall of a tank 4a long;
 # x = 0 at the inner face of that wall, z = 0 on the bed.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../scene.schema.json
 # Still water in a closed tank: the hydrostatic test of the WCSPH core and DBC walls.
 # Sections: identity, resolution, physics, tank, fluid, run, probes.
 name: still_water

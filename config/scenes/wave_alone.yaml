@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../scene.schema.json
 # Regular waves alone at the Umeyama (2011) conditions: d = 0.30 m, T = 1 s, H = 2.34 cm (data/umeyama2011/).
 name: wave_alone
 description: Umeyama (2011) waves alone, T = 1 s, H = 2.34 cm, d = 0.30 m

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../scene.schema.json
 # Waves following a current at the Umeyama (2011) conditions: U = +0.08 m/s, H = 2.34 cm on the current (docs/parts.md).
 name: wave_following_current
 description: Umeyama (2011) waves following a current, T = 1 s, H = 2.34 cm, U = +0.08 m/s

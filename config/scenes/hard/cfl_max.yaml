@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../scene.schema.json
 # Hard case: the dam break at physics.cfl = 0.3, the largest the schema allows.
 # Generated from the scene named in 'description'; judged by workflow rule
 # table_stability (config/config.yaml, scenes with analysis: stability).

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../scene.schema.json
 # Hard case: still water at dp = d/4 = 0.075 m, the coarsest the checks allow.
 # Generated from the scene named in 'description'; judged by workflow rule
 # table_stability (config/config.yaml, scenes with analysis: stability).

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../scene.schema.json
 # Hard case: dam break through the impact on the far wall (T = 2.96) and the
 # return flow, to t = 1.5 s (T = 17.4).
 # Generated from the scene named in 'description'; judged by workflow rule

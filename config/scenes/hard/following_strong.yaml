@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../scene.schema.json
 # Hard case: waves on a strong following current, U = +0.20 m/s (L = 1.649 m).
 # Generated from the scene named in 'description'; judged by workflow rule
 # table_stability (config/config.yaml, scenes with analysis: stability).

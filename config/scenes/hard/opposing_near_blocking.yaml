@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../scene.schema.json
 # Hard case: waves on an opposing current at 77 % of the blocking current
 # (U = -0.30 m/s, U_blocking = -0.390 m/s for T = 1 s, d = 0.30 m); L = 0.787 m there.
 # Generated from the scene named in 'description'; judged by workflow rule

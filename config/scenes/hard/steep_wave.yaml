@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../scene.schema.json
 # Hard case: a steep wave, H/L = 0.08 at T = 1 s, d = 0.30 m (H = 0.11 m at the paddle).
 # Generated from the scene named in 'description'; judged by workflow rule
 # table_stability (config/config.yaml, scenes with analysis: stability).

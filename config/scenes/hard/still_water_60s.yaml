@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../scene.schema.json
 # Hard case: still water for 60 s (drift of energy, level and density).
 # Generated from the scene named in 'description'; judged by workflow rule
 # table_stability (config/config.yaml, scenes with analysis: stability).
