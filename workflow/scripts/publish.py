@@ -77,7 +77,8 @@ def copy(results: Path, dest: Path, config: Path) -> dict:
     tmp = dest.with_name(dest.name + ".tmp")
     if tmp.exists():
         shutil.rmtree(tmp)
-    for sub, pattern in (("tables", "*.csv"), ("tables", "*.md"), ("figures", "*.png")):
+    for sub, pattern in (("tables", "*.csv"), ("tables", "*.md"), ("figures", "*.png"),
+                         ("benchmarks", "*.tsv")):
         (tmp / sub).mkdir(parents=True, exist_ok=True)
         for f in sorted((results / sub).glob(pattern)):
             shutil.copy2(f, tmp / sub / f.name)
@@ -254,18 +255,28 @@ def block_scenes(folder, criteria):
                     rows, ["---", "---", "---:", "---:", "---"])
 
 
+def _benchmark(folder: Path, run: str):
+    p = folder / "benchmarks" / f"simulate_{run}.tsv"
+    return pd.read_csv(p, sep="\t").iloc[0] if p.is_file() else None
+
+
 def block_performance(folder, criteria):
     runs = _read(folder, "runs.csv")
     if runs is None:
         return "(no runs published)"
     rows = []
     for _, r in runs.iterrows():
+        b = _benchmark(folder, r["run"])
         rows.append((f"`{r['run']}`", f"{int(r['particles']):,}".replace(",", " "),
                      f"{int(r['steps']):,}".replace(",", " "), f"{float(r['simulated_s']):.0f}",
                      f"{float(r['wall_s']):.0f}", f"{float(r['wall_s']) / float(r['simulated_s']):.1f}",
-                     f"{float(r['particle_steps_per_s']) / 1e6:.2f}"))
+                     f"{float(r['particle_steps_per_s']) / 1e6:.2f}",
+                     "" if b is None else f"{float(b['cpu_time']):.0f}",
+                     "" if b is None else f"{float(b['mean_load']):.0f} %",
+                     "" if b is None else f"{float(b['max_rss']):.0f}"))
     return md_table(["run", "particles", "steps", "simulated [s]", "wall [s]",
-                     "wall s per simulated s", "M particle-steps/s"], rows)
+                     "wall s per simulated s", "M particle-steps/s", "CPU [s]", "mean load",
+                     "memory [MB]"], rows)
 
 
 BLOCKS = {"summary": block_summary, "scenes": block_scenes, "performance": block_performance}
