@@ -56,7 +56,7 @@ def _sha(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()[:16]
 
 
-def copy(results: Path, dest: Path, config: Path) -> dict:
+def copy(results: Path, dest: Path, config: Path, note: str = "") -> dict:
     """Copy RESULTS/tables and RESULTS/figures into DEST and write DEST/MANIFEST.json."""
     results, dest = Path(results), Path(dest)
     summaries = sorted((results / "runs").glob("*/summary.json"))
@@ -92,6 +92,8 @@ def copy(results: Path, dest: Path, config: Path) -> dict:
         "wall_s_total": round(sum(r["wall_s"] or 0.0 for r in runs.values()), 1),
         "runs": runs,
     }
+    if note:
+        manifest["note"] = note
     (tmp / "MANIFEST.json").write_text(json.dumps(manifest, indent=1) + "\n")
     if dest.exists():
         shutil.rmtree(dest)
@@ -226,7 +228,8 @@ def block_summary(folder, criteria):
             f"{man['wall_s_total'] / 60:.0f} min of simulation on 2 cores"
             + (f", published {man['published_utc'][:10]}" if man.get("published_utc") else "")
             + "). Targets are theory or, for the dam "
-            "break, the digitised measurement; no Umeyama measurement is shown.\n\n") if man else ""
+            "break, the digitised measurement; no Umeyama measurement is shown."
+            + (f" {man['note']}" if man.get("note") else "") + "\n\n") if man else ""
     return head + md_table(["scene", "checks: value (tolerance)", "verdict"], rows,
                            ["---", "---", "---"])
 
@@ -305,7 +308,8 @@ def render_validation_page(folder=TIER, full=FULL, criteria=None) -> str:
                 f"Engine `{man['engine']}`, config `{man['config']}` (sha256 "
                 f"`{man['config_sha256']}`), published {man['published_utc']}, "
                 f"{len(man['runs'])} runs, {man['wall_s_total'] / 60:.0f} min of simulation "
-                f"on 2 cores. Files: [`tier/`](tier/), [`MANIFEST.json`](tier/MANIFEST.json).", "",
+                f"on 2 cores. Files: [`tier/`](tier/), [`MANIFEST.json`](tier/MANIFEST.json)."
+                + (f" {man['note']}" if man.get("note") else ""), "",
                 block_checks(folder, criteria), "", "### Cost", "",
                 block_performance(folder, criteria), ""]
         figs = sorted((folder / "figures").glob("*.png"))
@@ -342,11 +346,13 @@ def main(argv=None):
     c.add_argument("results")
     c.add_argument("dest")
     c.add_argument("--config", required=True)
+    c.add_argument("--note", default="", help="a sentence kept in MANIFEST.json and shown "
+                                              "with the tables")
     sub.add_parser("readme")
     sub.add_parser("check")
     a = ap.parse_args(argv)
     if a.cmd == "copy":
-        m = copy(Path(a.results), Path(a.dest), Path(a.config))
+        m = copy(Path(a.results), Path(a.dest), Path(a.config), a.note)
         print(f"published {len(m['runs'])} runs of engine {m['engine']} to {a.dest}")
         return 0
     new_readme = render_readme(README.read_text())
