@@ -1,7 +1,9 @@
 # Publishing: what a workflow made goes into docs/, and the README's tables are written from
-# what was published (docs/workflow.md, publishing). Neither rule is part of `all`: run them
-# by name once the runs are in,
-#   snakemake --cores 2 publish readme --configfile config/validation.yaml
+# what was published (docs/workflow.md, publishing). Neither rule is part of `all`:
+#   snakemake --cores 2 publish --configfile config/validation.yaml   copy, then write the README
+#   snakemake --cores 1 readme                                        the README from docs/validation/ alone
+# readme's inputs are the published tables only (no rule makes them), so it never asks for a
+# simulation.
 PUBLISH = config.get("publish")
 CONFIGFILE = str(workflow.configfiles[-1]) if workflow.configfiles else "config/config.yaml"
 
@@ -25,8 +27,9 @@ if PUBLISH:
         conda:
             "../envs/sph.yaml"
         shell:
-            "{params.py} workflow/scripts/publish.py copy {params.results} {params.dest} "
-            "--config {params.config} > {log} 2>&1"
+            "({params.py} workflow/scripts/publish.py copy {params.results} {params.dest} "
+            "--config {params.config} && {params.py} workflow/scripts/publish.py readme) "
+            "> {log} 2>&1"
 
 
 rule readme:
@@ -34,8 +37,6 @@ rule readme:
     input:
         "workflow/scripts/publish.py",
         "config/criteria.yaml",
-        sorted({str(p) for p in Path("docs/validation").glob("*/MANIFEST.json")}
-               | ({f"{PUBLISH}/MANIFEST.json"} if PUBLISH else set())),
         [str(p) for p in Path("docs/validation").glob("*/tables/*.csv")],
     output:
         touch(f"{RESULTS}/.readme_written"),
