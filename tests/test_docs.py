@@ -18,24 +18,22 @@ def _links(path):
     return [m.group(1) for m in LINK.finditer(text)]
 
 
+def _broken(doc):
+    """The relative links of a Markdown file whose target file does not exist."""
+    return [t for t in _links(doc) if not re.match(r"[a-z]+:", t) and not t.startswith("#")
+            and not (doc.parent / t.split("#", 1)[0]).exists()]
+
+
 @pytest.mark.parametrize("doc", DOCS, ids=lambda p: str(p.relative_to(ROOT)))
 def test_every_relative_link_resolves_to_a_file(doc):
-    bad = []
-    for target in _links(doc):
-        if re.match(r"[a-z]+:", target) or target.startswith("#"):
-            continue
-        rel = target.split("#", 1)[0]
-        if not (doc.parent / rel).exists():
-            bad.append(target)
+    bad = _broken(doc)
     assert not bad, f"{doc.relative_to(ROOT)}: links to missing files: {bad}"
 
 
 def test_the_link_check_finds_a_broken_link(tmp_path):
     p = tmp_path / "x.md"
-    p.write_text("see [here](missing.md) and [ok](x.md) and [web](https://example.org)\n")
-    missing = [t for t in _links(p) if not re.match(r"[a-z]+:", t)
-               and not (p.parent / t.split("#")[0]).exists()]
-    assert missing == ["missing.md"]
+    p.write_text("see [here](missing.md) and [ok](x.md#top) and [web](https://example.org)\n")
+    assert _broken(p) == ["missing.md"]
 
 
 def test_readme_is_a_front_door():

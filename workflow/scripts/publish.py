@@ -37,14 +37,15 @@ CRITERIA = ROOT / "config" / "criteria.yaml"
 VALIDATION_PAGE = ROOT / "docs" / "validation" / "README.md"
 README = ROOT / "README.md"
 
-# the scenes of the summary, in the order a reader meets them, with the headline metric
+# the scenes of the summary, in the order a reader meets them, and the table of their
+# checks; a scene's first criterion in config/criteria.yaml is its headline
 SCENES = [
-    ("still_water", "still_water", "p_rms_rel", "pressure RMS error (max over probes)"),
-    ("dam_break", "dam_break", "rel_error", "surge front error, T <= 1.5 (max)"),
-    ("wave_alone", "waves", "H_rel_error", "H at 3L"),
-    ("current_alone", "currents", "u_mean_nrmse", "profile NRMSE at 3L"),
-    ("wave_following_current", "waves", "H_rel_error", "H at 3L"),
-    ("wave_opposing_current", "waves", "H_rel_error", "H at 3L"),
+    ("still_water", "still_water"),
+    ("dam_break", "dam_break"),
+    ("wave_alone", "waves"),
+    ("current_alone", "currents"),
+    ("wave_following_current", "waves"),
+    ("wave_opposing_current", "waves"),
 ]
 PACKAGES = ["numpy", "numba", "pandas", "xarray", "netCDF4", "matplotlib", "raschii", "scipy",
             "snakemake"]
@@ -146,7 +147,7 @@ def checks(folder: Path, criteria: dict):
     sw, runs = _read(folder, "still_water.csv"), _read(folder, "runs.csv")
     db = _read(folder, "dam_break_front.csv")
     tables = {"waves": _read(folder, "waves.csv"), "currents": _read(folder, "currents.csv")}
-    for scene, table, _, _ in SCENES:
+    for scene, table in SCENES:
         if table == "still_water" and sw is not None:
             dp = float(runs.set_index("run").loc["still_water", "dp_m"]) if runs is not None else 0.01
             deep = sw[(0.30 - sw["z_m"]) >= 2 * 2.0 * dp]   # h = 2 dp in still_water.yaml
@@ -172,27 +173,30 @@ def _ok(c, v):
     return None
 
 
-def _fmt(v, c):
+def _in_unit(x, c, tol=False):
+    """x in the criterion's unit; a tolerance in its shortest form, a value with a sign
+    where the criterion says it has one."""
     if c.get("unit") == "m/s":
-        return f"{v:.2e} m/s"
+        return f"{x:.0e} m/s" if tol else f"{x:.2e} m/s"
     if c.get("unit") == "m":
-        return f"{1000 * v:.2f} mm"
+        return f"{1000 * x:{'g' if tol else '.2f'}} mm"
     if c.get("relative", True) is False:
-        return f"{v:.4f}"
-    return pct(v, signed=c["reduce"] == "abs" and c.get("signed", True), digits=2)
+        return f"{x:{'g' if tol else '.4f'}}"
+    if tol:
+        return f"{100 * x:g} %"
+    return pct(x, signed=c.get("signed", False), digits=2)
+
+
+def _fmt(v, c):
+    return _in_unit(v, c)
 
 
 def _tol(c):
     if "max" in c:
-        if c.get("unit") == "m/s":
-            return f"< {c['max']:.0e} m/s"
-        if c.get("unit") == "m":
-            return f"within {1000 * c['max']:g} mm"
-        if c.get("relative", True) is False:
-            return f"<= {c['max']:g}"
-        return f"within {100 * c['max']:g} %"
+        op = "<" if c.get("unit") == "m/s" else "within" if c.get("relative", True) else "<="
+        return f"{op} {_in_unit(c['max'], c, tol=True)}"
     if "min" in c:
-        return f">= {c['min']:g}"
+        return f">= {_in_unit(c['min'], c, tol=True)}"
     return "shown"
 
 
@@ -235,25 +239,18 @@ def block_summary(folder, criteria):
 
 
 def block_scenes(folder, criteria):
+    """One row a scene: what it reproduces, dp, wall time, and its headline check."""
     runs = _read(folder, "runs.csv")
-    waves, currents = _read(folder, "waves.csv"), _read(folder, "currents.csv")
-    sw, db = _read(folder, "still_water.csv"), _read(folder, "dam_break_front.csv")
+    headline = {}
+    for s, c, v in checks(folder, criteria):
+        headline.setdefault(s, f"{c['short']}: {_fmt(v, c)}")
     rows = []
-    for scene, table, col, what in SCENES:
-        if runs is None or scene not in set(runs["run"]):
+    for scene, _ in SCENES:
+        if runs is None or scene not in set(runs["run"]) or scene not in headline:
             continue
         r = runs.set_index("run").loc[scene]
-        if table == "waves":
-            v = pct(float(waves.set_index("run").loc[scene, col]))
-        elif table == "currents":
-            v = pct(float(currents.set_index("run").loc[scene, col]), signed=False)
-        elif table == "still_water":
-            deep = sw[(0.30 - sw["z_m"]) >= 2 * 2.0 * float(r["dp_m"])]
-            v = pct(float(deep[col].abs().max()), signed=False)
-        else:
-            v = pct(float(db[db["T"] <= 1.5][col].abs().max()), signed=False, digits=1)
         rows.append((f"`{scene}`", _scene_description(scene), f"{float(r['dp_m']):g} m",
-                     f"{float(r['wall_s']) / 60:.1f} min", f"{what}: {v}"))
+                     f"{float(r['wall_s']) / 60:.1f} min", headline[scene]))
     return md_table(["scene", "what it reproduces", "dp", "wall time, 2 cores", "headline error"],
                     rows, ["---", "---", "---:", "---:", "---"])
 
