@@ -144,15 +144,13 @@ def _scene_description(scene: str) -> str:
 def checks(folder: Path, criteria: dict):
     """Rows (scene, criterion, value) from a published folder's tables, in SCENES order."""
     rows = []
-    sw, runs = _read(folder, "still_water.csv"), _read(folder, "runs.csv")
-    db = _read(folder, "dam_break_front.csv")
+    sw, db = _read(folder, "still_water.csv"), _read(folder, "dam_break_front.csv")
     tables = {"waves": _read(folder, "waves.csv"), "currents": _read(folder, "currents.csv")}
     for scene, table in SCENES:
         if table == "still_water" and sw is not None:
-            dp = float(runs.set_index("run").loc["still_water", "dp_m"]) if runs is not None else 0.01
-            deep = sw[(0.30 - sw["z_m"]) >= 2 * 2.0 * dp]   # h = 2 dp in still_water.yaml
+            # the table holds only the probes deeper than 2h (sph.analysis.still_water)
             for c in criteria["still_water"].values():
-                col = deep[c["column"]]
+                col = sw[c["column"]]
                 rows.append((scene, c, float(col.abs().max() if c["reduce"] == "max_abs" else col.max())))
         elif table == "dam_break" and db is not None:
             for c in criteria["dam_break"].values():
