@@ -56,7 +56,11 @@ def scene_schema() -> dict:
             "title": "sph-nwct scene",
             "description": "A scene of the SPH numerical wave-current tank "
                            "(python -m sph keys lists the same keys)."}
-    return {**head, **_node(_with_parts())}
+    s = {**head, **_node(_with_parts())}
+    # the parts in name order: the registry's order is the order their modules were imported
+    parts = s["properties"]["parts"]
+    parts["properties"] = dict(sorted(parts["properties"].items()))
+    return s
 
 
 def dumps() -> str:
