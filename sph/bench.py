@@ -136,7 +136,67 @@ def time_steps(sim, steps: int) -> float:
     return time.perf_counter() - t0
 
 
+def against(a) -> int:
+    """This tree's engine against the one in the checkout ``a.against``, back to back.
+
+    ``a.repeats`` rounds; each round runs ``python -m sph bench --scene`` once in the other
+    checkout, then once in this one (each in its own process, from its own folder, so each
+    reads its own scene file with its own defaults and its own Numba cache), and the medians
+    over the rounds are compared: wall seconds per simulated second and particle-steps/s."""
+    import os
+    import subprocess
+    import tempfile
+    from pathlib import Path
+    here = Path(__file__).resolve().parents[1]
+    trees = {"reference": Path(a.against).resolve(), "this": here}
+    for name, root in trees.items():
+        if not (root / "sph" / "__init__.py").is_file():
+            raise SystemExit(f"bench --against: {root} holds no sph/ package")
+        if not (root / a.scene).is_file():
+            raise SystemExit(f"bench --against: {root / a.scene} does not exist (give --scene "
+                             f"relative to the checkouts' roots)")
+    got = {name: [] for name in trees}
+    print(f"# sph bench --against {trees['reference']}: {a.scene} at dp = {a.dp} m, "
+          f"{a.steps} steps, {a.repeats} rounds (median)", flush=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        for r in range(a.repeats):
+            for name, root in trees.items():
+                out = Path(tmp) / f"{name}_{r}.json"
+                cmd = [sys.executable, "-m", "sph", "bench", "--scene", a.scene, "--dp",
+                       str(a.dp), "--steps", str(a.steps), "--repeats", "1", "--json", str(out)]
+                if a.threads:
+                    cmd += ["--threads", str(a.threads)]
+                env = dict(os.environ, PYTHONPATH=str(root))
+                res = subprocess.run(cmd, cwd=root, env=env, capture_output=True, text=True)
+                if res.returncode != 0:
+                    sys.stderr.write(res.stdout + res.stderr)
+                    raise SystemExit(f"bench --against: the {name} engine failed ({root})")
+                row = json.loads(out.read_text())[0]
+                got[name].append(row)
+                print(f"round {r + 1}  {name:>9}: {row['wall_s_per_simulated_s']:7.2f} wall s "
+                      f"per simulated s, {row['particle_steps_per_s'] / 1e6:6.3f} M "
+                      f"particle-steps/s, dt {row['dt_s']:.3e} s", flush=True)
+    med = {name: {key: statistics.median(r[key] for r in rows)
+                  for key in ("wall_s_per_simulated_s", "particle_steps_per_s", "dt_s")}
+           for name, rows in got.items()}
+    speedup = (med["reference"]["wall_s_per_simulated_s"]
+               / med["this"]["wall_s_per_simulated_s"])
+    print(f"median: reference {med['reference']['wall_s_per_simulated_s']:.2f}, this "
+          f"{med['this']['wall_s_per_simulated_s']:.2f} wall s per simulated s: "
+          f"{speedup:.2f} times faster", flush=True)
+    if a.json:
+        with open(a.json, "w") as fh:
+            json.dump({"scene": a.scene, "dp": a.dp, "steps": a.steps,
+                       "reference_tree": str(trees["reference"]), "rounds": got,
+                       "median": med, "speedup": speedup}, fh, indent=2)
+    return 0
+
+
 def main(a) -> int:
+    if getattr(a, "against", None):
+        if not a.scene:
+            raise SystemExit("bench --against needs --scene")
+        return against(a)
     from ._numba import set_threads
     from .solver import Simulation
     threads = set_threads(a.threads)

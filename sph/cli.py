@@ -167,6 +167,10 @@ def parser() -> argparse.ArgumentParser:
     b.add_argument("--gather", action="store_true",
                    help="also time the engine with physics.pair_pass = gather (each pair "
                         "twice) on the same tank, interleaved, and print the speed-up")
+    b.add_argument("--against", metavar="CHECKOUT",
+                   help="with --scene: time this tree's engine and the one in another "
+                        "checkout (e.g. a git worktree of the last release) back to back, "
+                        "--repeats rounds, and print both medians and the speed-up")
     b.set_defaults(func=_cmd_bench)
     k = sub.add_parser("keys", help="list every scene key with its range and default")
     k.set_defaults(func=_cmd_keys)

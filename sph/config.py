@@ -188,9 +188,10 @@ SCHEMA = Dict({
                              "neighbours, each pair twice); equal up to rounding"),
         "rho0": Num(1000.0, 500.0, 2000.0, doc="reference density [kg/m^3]"),
         "g": Num(9.81, 0.0, 50.0, doc="gravity [m/s^2]"),
-        "cfl": Num(0.2, 0.0, 0.3, lo_open=True,
-                   doc="CFL number of the variable step (Verlet: 0.3 is the stable bound "
-                       "measured here)"),
+        "cfl": Num(0.2, 0.0, 0.5, lo_open=True,
+                   doc="CFL number of the variable step (0.5 in the wave and current scenes, "
+                       "measured against 0.2: docs/notes/step-cost.md; the dam break and still "
+                       "water keep 0.2; the Verlet integrator's stable bound is 0.3)"),
         "delta": Num(0.1, 0.0, 0.5,
                      doc="density diffusion coefficient (0: off, the slides' scheme; 0.1: "
                          "default, measured in still water; Molteni-Colagrossi with Fourtakas' hydrostatic correction)"),

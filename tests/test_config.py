@@ -17,7 +17,7 @@ def test_defaults_fill_a_minimal_scene():
 @pytest.mark.parametrize("raw, words", [
     ({"physics": {"kapa": 10}}, ["physics.kapa", "allowed keys"]),
     ({"fluid": {"depth": -0.3}}, ["fluid.depth", "(0, 50]"]),
-    ({"physics": {"cfl": 0.9}}, ["physics.cfl", "(0, 0.3]"]),
+    ({"physics": {"cfl": 0.9}}, ["physics.cfl", "(0, 0.5]"]),
     ({"resolution": {"dp": 0.0}}, ["resolution.dp", "(0.001, 0.1]"]),
     ({"physics": {"shepard_every": 2.5}}, ["physics.shepard_every", "integer"]),
     ({"fluid": {"depth": 0.3}, "tank": {"height": 0.2}}, ["fluid.depth", "tank.height"]),

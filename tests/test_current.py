@@ -271,3 +271,33 @@ def test_buffer_pressure_follows_the_fluid_above_its_opening(mode):
         assert left == pytest.approx(delta, abs=1e-9)
     else:
         assert left < 0.01 * delta
+
+
+def test_hooks_visit_exactly_the_buffers_and_the_fluid_under_the_bed():
+    """The current's hooks touch only what _collect lists: every buffer particle and every
+    fluid particle below z = 0, nothing else. A predicate that missed a kind would leave
+    buffers unmoved or fluid unrecycled; one that took more would only cost time."""
+    from sph.parts.current import _collect
+    rng = np.random.default_rng(3)
+    n = 5000
+    kind = rng.choice([kinds.FLUID, kinds.WALL, kinds.PADDLE, kinds.BUFFER_IN,
+                       kinds.BUFFER_OUT, kinds.WALL_IMPOSED], n).astype(np.int32)
+    z = rng.uniform(-0.2, 0.3, n)
+    idx = np.full(n, -1, np.int64)
+    m = _collect(kind, z, kinds.BUFFER_IN, kinds.BUFFER_OUT, kinds.FLUID, idx)
+    want = np.nonzero((kind == kinds.BUFFER_IN) | (kind == kinds.BUFFER_OUT)
+                      | ((kind == kinds.FLUID) & (z < 0.0)))[0]
+    assert m == want.size
+    assert np.array_equal(idx[:m], want)
+
+
+def test_parts_run_in_the_declared_order_whatever_was_imported_first(monkeypatch):
+    """The solver calls the parts' hooks in sph.parts.ORDER, not in the order their modules
+    happened to register: the same scene gives the same run from the CLI and from a test."""
+    import sph.parts as parts
+    cfg = load_scene("config/scenes/wave_opposing_current.yaml", **{"resolution.dp": 0.02})
+    reversed_registry = dict(reversed(list(parts.REGISTRY.items())))
+    monkeypatch.setattr(parts, "REGISTRY", reversed_registry)
+    from sph.scene import constants
+    names = [p.name for p in parts.build_parts(cfg, constants(cfg))]
+    assert names == ["current", "piston", "sponge"]

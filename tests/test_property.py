@@ -31,7 +31,7 @@ def scenes(draw, with_bad=True):
                                     st.floats(-0.02, 0.0) | st.floats(0.1, 0.3))},
         "tank": {"length": L},
         "fluid": {"depth": mostly(draw, st.floats(0.25, 0.4), st.floats(-0.1, 0.05))},
-        "physics": {"cfl": mostly(draw, st.floats(0.05, 0.3), st.floats(0.31, 0.6)),
+        "physics": {"cfl": mostly(draw, st.floats(0.05, 0.5), st.floats(0.51, 0.8)),
                     "alpha": mostly(draw, st.floats(0.0, 0.3), st.floats(-0.05, -0.001)),
                     "h_over_dp": mostly(draw, st.floats(1.2, 2.5), st.floats(0.8, 1.19)),
                     "kappa": mostly(draw, st.floats(5.0, 40.0), st.floats(1.0, 4.9))},

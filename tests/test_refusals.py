@@ -19,4 +19,4 @@ def test_every_listed_refusal_is_refused_with_a_key(tmp_path):
     by = dict(zip(df.refusal, df.message))
     assert "-0.3903 m/s" in by["an opposing current past blocking"]
     assert "0.1714 m" in by["a wave that breaks (Miche)"]
-    assert "(0, 0.3]" in by["a time step that cannot be stable (CFL above the bound)"]
+    assert "(0, 0.5]" in by["a time step that cannot be stable (CFL above the bound)"]

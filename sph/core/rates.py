@@ -97,6 +97,7 @@ def compute_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx,
     eta2 = 0.01 * h2
     inv_h = 1.0 / h
     dd = 2.0 * delta * h * c0
+    xsph = eps != 0.0   # with eps = 0 the XSPH sums are zero: skip them
     for i in prange(n):
         ki = kind[i]
         xa, xb, za, zb = cell_window(cell[i], nx, nz)
@@ -155,9 +156,10 @@ def compute_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx,
                     sax -= pij * f * dx
                     saz -= pij * f * dz
                     if moving:
-                        wk = wendland_w(q, alpha_d) * 2.0 / (rhoi + rho[j])
-                        sxu -= du * wk
-                        sxw -= dw * wk
+                        if xsph:
+                            wk = wendland_w(q, alpha_d) * 2.0 / (rhoi + rho[j])
+                            sxu -= du * wk
+                            sxw -= dw * wk
                         if kj == _FLUID:
                             sdd += ((rhoi - rho[j]) * irho[j] - 0.5 * (hqi + hq[j]) * dz) * f
             ax[i] = mass * sax
@@ -293,6 +295,7 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
     eta2 = 0.01 * h2
     inv_h = 1.0 / h
     dd = 2.0 * delta * h * c0
+    xsph = eps != 0.0   # with eps = 0 the XSPH sums are zero: skip them
     for i in prange(n):
         for m in range(6):
             acc[i, m] = 0.0
@@ -385,13 +388,14 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
                                     if amu > acc[j, 5]:
                                         acc[j, 5] = amu
                                 if both:
-                                    wk = wendland_w(q, alpha_d) * 2.0 / (rhoi + rho[j])
-                                    if fi:
-                                        sxu -= du * wk
-                                        sxw -= dw * wk
-                                    if fj:
-                                        acc[j, 3] += du * wk
-                                        acc[j, 4] += dw * wk
+                                    if xsph:
+                                        wk = wendland_w(q, alpha_d) * 2.0 / (rhoi + rho[j])
+                                        if fi:
+                                            sxu -= du * wk
+                                            sxw -= dw * wk
+                                        if fj:
+                                            acc[j, 3] += du * wk
+                                            acc[j, 4] += dw * wk
                                     if fi and fj:
                                         hm = 0.5 * (hqi + hq[j]) * dz
                                         sdr += dd * ((rhoi - rho[j]) * irho[j] - hm) * f

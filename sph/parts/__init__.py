@@ -60,7 +60,16 @@ def register(cls):
     return cls
 
 
+# the order the solver calls the parts' hooks in: the current's buffers are placed before
+# the paddle's gauge reads the surface, the sponge acts last on the accelerations; a part
+# not named here comes after these, in the order it registered
+ORDER = ("current", "piston", "sponge")
+
+
 def build_parts(cfg, k):
-    """The parts a scene lists, in the solver's fixed order (the registry's order)."""
+    """The parts a scene lists, in the solver's fixed order (:data:`ORDER`), whichever
+    module a process imported first."""
     parts_cfg = cfg.get("parts") or {}
-    return [cls(cfg, k) for name, cls in REGISTRY.items() if parts_cfg.get(name)]
+    names = sorted(REGISTRY, key=lambda n: (ORDER.index(n) if n in ORDER else len(ORDER),
+                                            list(REGISTRY).index(n)))
+    return [REGISTRY[n](cfg, k) for n in names if parts_cfg.get(n)]

@@ -95,10 +95,30 @@ def _hydrostatic_rho(z, depth, rho0, g, B):
 
 
 @njit(cache=True)
-def _impose(x, z, u, w, rho, uh, wh, rhoh, kind, k_in, k_out, ui, wi, uo, wo, dt, depth,
-            rho0, g, B):
-    """Move buffer particles with their imposed velocity; hydrostatic density."""
-    for i in range(x.shape[0]):
+def _collect(kind, z, k_in, k_out, k_fluid, idx):
+    """Indices of the buffer particles (kinds k_in, k_out) and of the fluid below the bed's
+    plane z = 0 into ``idx``; returns how many. The hooks below then touch these few hundred
+    particles only. A loop over every particle that stores under a condition is what they
+    were before, and Numba vectorises such a loop with masked stores, which run some 300
+    times slower than a plain loop on the AMD EPYC machine measured here (35 000 particles:
+    0.46 ms a call against 0.03 ms; docs/notes/step-cost.md). This loop stores into ``idx``
+    at a running count, which keeps it scalar."""
+    m = 0
+    for i in range(kind.shape[0]):
+        k = kind[i]
+        if k == k_in or k == k_out or (k == k_fluid and z[i] < 0.0):
+            idx[m] = i
+            m += 1
+    return m
+
+
+@njit(cache=True)
+def _impose(idx, m, x, z, u, w, rho, uh, wh, rhoh, kind, k_in, k_out, ui, wi, uo, wo, dt,
+            depth, rho0, g, B):
+    """Move buffer particles (among idx[:m]) with their imposed velocity; hydrostatic
+    density."""
+    for a in range(m):
+        i = idx[a]
         k = kind[i]
         if k == k_in or k == k_out:
             if k == k_in:
@@ -117,14 +137,16 @@ def _impose(x, z, u, w, rho, uh, wh, rhoh, kind, k_in, k_out, ui, wi, uo, wo, dt
 
 
 @njit(cache=True)
-def _transitions(x, z, u, w, rho, uh, wh, rhoh, kind, k_fluid, k_in, k_out,
+def _transitions(idx, m, x, z, u, w, rho, uh, wh, rhoh, kind, k_fluid, k_in, k_out,
                  in_a, in_b, out_a, out_b, z_bottom, shift, depth, rho0, g, B):
-    """Kind changes and recycling; returns (to_fluid, to_outlet, recycled, to_inlet)."""
+    """Kind changes and recycling among idx[:m] (from :func:`_collect`); returns
+    (to_fluid, to_outlet, recycled, to_inlet)."""
     n_f = 0
     n_o = 0
     n_r = 0
     n_i = 0
-    for i in range(x.shape[0]):
+    for a in range(m):
+        i = idx[a]
         k = kind[i]
         if k == k_in:
             if z[i] > 0.0:
@@ -370,21 +392,32 @@ class Current(Part):
         wz = a * math.sin(self.theta)
         return zeta, ux, wz
 
+    def _candidates(self, sim):
+        """idx, m: the buffer particles and the fluid below the bed (:func:`_collect`)."""
+        idx = getattr(self, "_idx", None)
+        if idx is None or idx.shape[0] != sim.n:
+            idx = self._idx = np.empty(sim.n, np.int64)
+        return idx, _collect(sim.kind, sim.S[1], kinds.BUFFER_IN, kinds.BUFFER_OUT,
+                             kinds.FLUID, idx)
+
     def before_forces(self, sim, t):
         # buffer velocity at time t enters the rate pass (viscosity, XSPH, DBC continuity)
         self.zeta, ux, wz = self.velocities(t)
         S = sim.S
-        _impose(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], sim.kind, kinds.BUFFER_IN,
-                kinds.BUFFER_OUT, ux, wz, ux, -wz, 0.0, self.k.depth, self.k.rho0, self.k.g,
-                self.k.B)
+        idx, m = self._candidates(sim)
+        _impose(idx, m, S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], sim.kind,
+                kinds.BUFFER_IN, kinds.BUFFER_OUT, ux, wz, ux, -wz, 0.0, self.k.depth,
+                self.k.rho0, self.k.g, self.k.B)
 
     def after_step(self, sim, t, dt):
         k, S = self.k, sim.S
         # move buffers with the velocity at mid-step
         _, ux, wz = self.velocities(t + 0.5 * dt)
-        _impose(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], sim.kind, kinds.BUFFER_IN,
-                kinds.BUFFER_OUT, ux, wz, ux, -wz, dt, k.depth, k.rho0, k.g, k.B)
-        n = _transitions(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], sim.kind,
+        idx, m = self._candidates(sim)
+        _impose(idx, m, S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], sim.kind,
+                kinds.BUFFER_IN, kinds.BUFFER_OUT, ux, wz, ux, -wz, dt, k.depth, k.rho0, k.g,
+                k.B)
+        n = _transitions(idx, m, S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], sim.kind,
                          kinds.FLUID, kinds.BUFFER_IN, kinds.BUFFER_OUT, self.in_box[0],
                          self.in_box[1], self.out_box[0], self.out_box[1], self.z_bottom,
                          self.shift, k.depth, k.rho0, k.g, k.B)

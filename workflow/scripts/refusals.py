@@ -12,7 +12,7 @@ W, C, O = ("config/scenes/wave_alone.yaml", "config/scenes/current_alone.yaml",
 CASES = [
     ("a key that does not exist", W, ["physics.kapa=10"]),
     ("a value out of its range (negative depth)", W, ["fluid.depth=-0.3"]),
-    ("a time step that cannot be stable (CFL above the bound)", W, ["physics.cfl=0.5"]),
+    ("a time step that cannot be stable (CFL above the bound)", W, ["physics.cfl=0.6"]),
     ("resolution out of range", W, ["resolution.dp=0.5"]),
     ("too few particles over the depth", "config/scenes/still_water.yaml",
      ["resolution.dp=0.09"]),
