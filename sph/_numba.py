@@ -33,16 +33,20 @@ def _files(root, skip):
             yield rel, p
 
 
-def source_digest(skip=lambda rel: False, root=None) -> str:
-    """SHA-256 (16 hex digits) over the package's .py files, byte for byte (their paths
-    relative to ``sph/`` and contents), leaving out those for which ``skip(rel)`` is true.
-    Names Numba's cache folder, which must change with any edit."""
+def _digest(content, skip, root) -> str:
     h = hashlib.sha256()
     root = Path(root) if root else Path(__file__).resolve().parent
     for rel, p in _files(root, skip):
         h.update(rel.encode())
-        h.update(p.read_bytes())
+        h.update(content(p))
     return h.hexdigest()[:16]
+
+
+def source_digest(skip=lambda rel: False, root=None) -> str:
+    """SHA-256 (16 hex digits) over the package's .py files, byte for byte (their paths
+    relative to ``sph/`` and contents), leaving out those for which ``skip(rel)`` is true.
+    Names Numba's cache folder, which must change with any edit."""
+    return _digest(lambda p: p.read_bytes(), skip, root)
 
 
 def _code_of(src: str) -> str:
@@ -67,12 +71,7 @@ def code_digest(skip=lambda rel: False, root=None) -> str:
     or line numbers. Editing the prose of
     ``sph/`` leaves it unchanged; changing any statement, name or constant changes it. This
     is the engine hash that names a run (:func:`sph.output.source_hash`)."""
-    h = hashlib.sha256()
-    root = Path(root) if root else Path(__file__).resolve().parent
-    for rel, p in _files(root, skip):
-        h.update(rel.encode())
-        h.update(_code_of(p.read_text()).encode())
-    return h.hexdigest()[:16]
+    return _digest(lambda p: _code_of(p.read_text()).encode(), skip, root)
 
 
 _base = os.environ.get("SPH_NUMBA_CACHE_DIR") or os.path.join(

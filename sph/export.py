@@ -19,6 +19,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 import xarray as xr
+from .analysis import open_dataset
 
 FIELDS = ("u", "w", "rho", "p", "kind")
 
@@ -27,7 +28,7 @@ def _snapshots(run: Path) -> xr.Dataset:
     p = Path(run) / "particles.nc"
     if not p.is_file():
         raise FileNotFoundError(f"{p} does not exist: run the scene with --snapshot-every S")
-    return xr.open_dataset(p)
+    return open_dataset(p)
 
 
 def export_vtk(run, out_dir) -> Path:

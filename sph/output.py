@@ -55,8 +55,20 @@ def source_hash(root=None) -> str:
 RUN_SOURCE_HASH = source_hash()
 
 
+# CF asks a time coordinate for units "<unit> since <date>": time zero is the start of the
+# run, and the date is only the placeholder CF needs. sph.analysis.open_dataset reads the
+# files with time as simulated seconds (floats), as every reader in this package does.
+TIME_UNITS = "seconds since 1970-01-01 00:00:00"
+TIME_ATTRS = {"units": TIME_UNITS, "calendar": "standard", "standard_name": "time",
+              "axis": "T", "long_name": "simulated time from the start of the run",
+              "comment": "time zero is the start of the run; the date is a placeholder "
+                         "that CF's time units require"}
+
+
 def _atomic_netcdf(ds: xr.Dataset, path: Path):
     tmp = path.with_name(path.name + ".tmp")
+    for name in ds.coords:   # CF: no _FillValue on coordinates (xarray adds NaN to floats)
+        ds[name].encoding["_FillValue"] = None
     ds.to_netcdf(tmp, engine="netcdf4")
     os.replace(tmp, path)
 
@@ -72,6 +84,8 @@ def atomic_json(obj, path: Path):
 
 def provenance(sim, threads) -> dict:
     return {
+        "history": f"written by python -m sph run (sph {__version__}, engine "
+                   f"{RUN_SOURCE_HASH}), scene {sim.cfg['name']}",
         "scene": sim.cfg["name"],
         "scene_config_json": json.dumps(sim.cfg, sort_keys=True),
         "run_id": sim.run_id,
@@ -93,8 +107,7 @@ def probes_dataset(rec, sim, threads) -> xr.Dataset:
     s = rec.trimmed()
     k = sim.k
     ds = xr.Dataset(coords={
-        "time": ("time", s["time"], {"units": "s", "long_name": "simulated time",
-                                     "standard_name": "time", "axis": "T"}),
+        "time": ("time", s["time"], dict(TIME_ATTRS)),
     })
     ds["gauge"] = ("gauge", np.array(rec.gauge_ids, dtype=object),
                    {"long_name": "wave gauge id", "cf_role": "timeseries_id"})
@@ -135,8 +148,7 @@ def probes_dataset(rec, sim, threads) -> xr.Dataset:
 def particles_dataset(rec, sim, threads) -> xr.Dataset:
     snaps = rec.snaps
     t = np.array([s["time"] for s in snaps])
-    ds = xr.Dataset(coords={"time": ("time", t, {"units": "s", "standard_name": "time",
-                                                 "long_name": "simulated time"})})
+    ds = xr.Dataset(coords={"time": ("time", t, dict(TIME_ATTRS))})
     ds["particle"] = ("particle", np.arange(sim.n, dtype=np.int64),
                       {"long_name": "particle id", "cf_role": "trajectory_id"})
     meta = {"x": ("m", "position x"), "z": ("m", "height above the bed"),

@@ -9,7 +9,7 @@ import json
 
 import numpy as np
 import pytest
-import xarray as xr
+from sph.analysis import open_dataset
 from scipy.spatial import cKDTree
 
 from sph.cli import main
@@ -90,7 +90,7 @@ def current_run(tmp_path_factory):
     rc = main(["run", SCENE, "--out", str(out), "--dp", "0.02", "--t-end", "4",
                "--threads", "2", *SLIDES_START])
     assert rc == 0
-    return xr.open_dataset(out / "probes.nc"), json.loads((out / "summary.json").read_text())
+    return open_dataset(out / "probes.nc"), json.loads((out / "summary.json").read_text())
 
 
 def test_particle_count_is_exact(current_run):
@@ -134,7 +134,7 @@ def test_opposing_layout_drives_the_current_upstream(tmp_path):
     rc = main(["run", SCENE, "--out", str(out), "--dp", "0.02", "--t-end", "3",
                "--threads", "2", "--set", "parts.current.U=-0.08", *SLIDES_START])
     assert rc == 0
-    ds = xr.open_dataset(out / "probes.nc")
+    ds = open_dataset(out / "probes.nc")
     late = ds.sel(time=slice(2.0, None))
     ids = [str(p) for p in ds["probe"].values if str(p).startswith("u_z")]
     assert late["u"].sel(probe=ids).mean().item() == pytest.approx(-0.08, rel=0.2)
@@ -211,7 +211,7 @@ def lidless_starts(tmp_path_factory):
                    "--set", "parts.current.rigid_lid=false",
                    "--set", f"parts.current.ramp={ramp}"])
         assert rc == 0
-        out[ramp] = xr.open_dataset(d / "probes.nc")
+        out[ramp] = open_dataset(d / "probes.nc")
     return out
 
 

@@ -1,7 +1,7 @@
 """ParaView files and animations from a run's particle snapshots."""
 import numpy as np
 import pytest
-import xarray as xr
+from sph.analysis import open_dataset
 
 from sph.cli import main
 from sph.export import read_pvd
@@ -21,7 +21,7 @@ def test_vtk_export_reads_back_as_the_snapshots(snap_run, tmp_path):
     import meshio
 
     assert main(["export", str(snap_run), "--vtk", str(tmp_path / "vtk")]) == 0
-    ds = xr.open_dataset(snap_run / "particles.nc")
+    ds = open_dataset(snap_run / "particles.nc")
     entries = read_pvd(tmp_path / "vtk" / "particles.pvd")
     assert [t for t, _ in entries] == pytest.approx(ds["time"].values.tolist())
     assert len(entries) == ds.sizes["time"] >= 3
@@ -46,7 +46,7 @@ def test_vtk_export_opens_in_vtk_where_it_is_installed(snap_run, tmp_path):
     r.SetFileName(str(f))
     r.Update()
     grid = r.GetOutput()
-    ds = xr.open_dataset(snap_run / "particles.nc")
+    ds = open_dataset(snap_run / "particles.nc")
     assert grid.GetNumberOfPoints() == ds.sizes["particle"]
     assert grid.GetPointData().GetArray("rho") is not None
 
@@ -57,7 +57,7 @@ def test_animation_has_a_frame_a_snapshot(snap_run, tmp_path):
     out = tmp_path / "rho.gif"
     assert main(["animate", str(snap_run), "--out", str(out), "--field", "rho"]) == 0
     with Image.open(out) as im:
-        assert im.n_frames == xr.open_dataset(snap_run / "particles.nc").sizes["time"]
+        assert im.n_frames == open_dataset(snap_run / "particles.nc").sizes["time"]
 
 
 def test_export_without_snapshots_says_how_to_get_them(tmp_path, capsys):

@@ -11,7 +11,7 @@ import json
 
 import numpy as np
 import pytest
-import xarray as xr
+from sph.analysis import open_dataset
 
 from sph.cli import main
 from sph.config import load_scene
@@ -131,7 +131,7 @@ def coarse_current(tmp_path_factory):
                "--t-end", "24", "--threads", "2", "--checkpoint-every", "0",
                "--set", "parts.current.ramp=slides", "--set", "parts.current.rigid_lid=true"])
     assert rc == 0
-    return xr.open_dataset(out / "probes.nc"), json.loads((out / "summary.json").read_text())
+    return open_dataset(out / "probes.nc"), json.loads((out / "summary.json").read_text())
 
 
 def test_coarse_current_keeps_its_surface_moving(coarse_current):

@@ -10,7 +10,7 @@ import time
 
 import numpy as np
 import pytest
-import xarray as xr
+from sph.analysis import open_dataset
 
 from sph.cli import main
 
@@ -44,8 +44,8 @@ def test_kill_then_resume_repeats_the_uninterrupted_run(reference, tmp_path):
     assert not (out / "probes.nc").exists()
     assert main(["run", *ARGS, "--out", str(out), "--resume"]) == 0
     assert not ck.exists()
-    a = xr.open_dataset(reference / "probes.nc")
-    b = xr.open_dataset(out / "probes.nc")
+    a = open_dataset(reference / "probes.nc")
+    b = open_dataset(out / "probes.nc")
     assert a.sizes == b.sizes
     for name in ("eta", "u", "w", "p", "fluid_speed_max", "kinetic_energy", "dt"):
         np.testing.assert_allclose(b[name].values, a[name].values, rtol=1e-12, atol=1e-15,

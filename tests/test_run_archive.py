@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import xarray as xr
+from sph.analysis import open_dataset
 import yaml
 
 from sph.output import source_hash
@@ -57,7 +58,7 @@ def test_pack_takes_only_runs_of_this_engine(setup, capsys):
     assert json.loads((a / "summary.json").read_text())["sph_source_hash"] == h
     assert json.loads((a / "config_entry.json").read_text()) == cfg["scenes"]["a"]
     for name in ("probes.nc", "particles.nc"):   # compressed, same values
-        with xr.open_dataset(res / "runs/a" / name) as x0, xr.open_dataset(a / name) as x1:
+        with open_dataset(res / "runs/a" / name) as x0, open_dataset(a / name) as x1:
             xr.testing.assert_identical(x0, x1)
     assert (a / "simulate.log").read_text() == "log of a\n"
     assert ra.pack(res, arc, cfg) == 0   # already there: untouched

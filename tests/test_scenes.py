@@ -8,7 +8,7 @@ import json
 
 import numpy as np
 import pytest
-import xarray as xr
+from sph.analysis import open_dataset
 
 from sph.analysis.dambreak import front_errors
 from sph.analysis.still_water import metrics
@@ -27,13 +27,13 @@ def still_water(tmp_path_factory):
 
 
 def test_still_water_stays_hydrostatic(still_water):
-    m = metrics(xr.open_dataset(still_water / "probes.nc"))
+    m = metrics(open_dataset(still_water / "probes.nc"))
     assert len(m) >= 4
     assert np.all(m["p_rms_rel"] < 0.03), m
 
 
 def test_still_water_stays_at_rest(still_water):
-    ds = xr.open_dataset(still_water / "probes.nc")
+    ds = open_dataset(still_water / "probes.nc")
     m = metrics(ds)
     assert m["speed_mean_max_m_s"].iloc[0] < 3e-3
     assert m["speed_max_m_s"].iloc[0] < 2e-2
@@ -41,7 +41,7 @@ def test_still_water_stays_at_rest(still_water):
 
 
 def test_still_water_keeps_every_particle(still_water):
-    ds = xr.open_dataset(still_water / "probes.nc")
+    ds = open_dataset(still_water / "probes.nc")
     s = json.loads((still_water / "summary.json").read_text())
     assert s["particles_start"] == s["particles_end"]
     assert ds["n_outside"].values.max() == 0
@@ -49,7 +49,7 @@ def test_still_water_keeps_every_particle(still_water):
 
 
 def test_output_follows_cf_layout(still_water):
-    ds = xr.open_dataset(still_water / "probes.nc")
+    ds = open_dataset(still_water / "probes.nc")
     assert ds.attrs["featureType"] == "timeSeries"
     assert ds["eta"].dims == ("time", "gauge") and "gauge_x" in ds.coords
     assert ds["u"].dims == ("time", "probe") and "probe_z" in ds.coords
@@ -69,7 +69,7 @@ def dam_break(tmp_path_factory):
 
 
 def test_dam_break_front_follows_koshizuka_oka(dam_break):
-    ds = xr.open_dataset(dam_break / "probes.nc")
+    ds = open_dataset(dam_break / "probes.nc")
     err = front_errors(ds, a=0.146, t_max=2.0)
     assert len(err) >= 4
     # the front must move (gravity), and stay within 15 % of the experiment up to T = 2
@@ -78,7 +78,7 @@ def test_dam_break_front_follows_koshizuka_oka(dam_break):
 
 
 def test_dam_break_snapshots_are_a_cf_trajectory(dam_break):
-    ds = xr.open_dataset(dam_break / "particles.nc")
+    ds = open_dataset(dam_break / "particles.nc")
     assert ds.attrs["featureType"] == "trajectory"
     assert ds["x"].dims == ("particle", "time")
     assert "fluid" in ds["kind"].attrs["flag_meanings"].split()

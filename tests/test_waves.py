@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 import pytest
-import xarray as xr
+from sph.analysis import open_dataset
 
 from sph import theory
 from sph.analysis.waves import gauge_harmonics, reflection, wavelength_from_phases
@@ -22,7 +22,7 @@ def wave_run(tmp_path_factory):
     rc = main(["run", "config/scenes/wave_alone.yaml", "--out", str(out), "--dp", "0.02",
                "--t-end", "11", "--threads", "2"])
     assert rc == 0
-    return xr.open_dataset(out / "probes.nc")
+    return open_dataset(out / "probes.nc")
 
 
 def test_piston_generates_target_height_and_fenton_wavelength(wave_run):

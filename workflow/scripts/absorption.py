@@ -8,7 +8,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-import xarray as xr  # noqa: E402
+from sph.analysis import open_dataset  # noqa: E402
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 from sph.analysis.waves import incident_envelope  # noqa: E402
@@ -16,7 +16,7 @@ from sph.analysis.waves import incident_envelope  # noqa: E402
 rows = []
 fig, axs = plt.subplots(1, 2, figsize=(11, 4))
 for f in snakemake.input.probes:  # noqa: F821
-    ds = xr.open_dataset(f)
+    ds = open_dataset(f)
     cfg = json.loads(ds.attrs["scene_config_json"])
     pc = cfg["parts"]["piston"]
     H, T, d = pc["H"], pc["T"], cfg["fluid"]["depth"]

@@ -2,13 +2,13 @@
 import json
 import sys
 
-import xarray as xr
+from sph.analysis import open_dataset
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 from sph.analysis.current import current_metrics  # noqa: E402
 from sph.analysis.measured import load_measured, nrmse_against  # noqa: E402
 
-ds = xr.open_dataset(snakemake.input.probes)  # noqa: F821
+ds = open_dataset(snakemake.input.probes)  # noqa: F821
 cfg = json.loads(ds.attrs["scene_config_json"])
 c = cfg["parts"]["current"]
 m = current_metrics(ds, c["U"], cfg["fluid"]["depth"])

@@ -1,13 +1,13 @@
 import json
 import sys
 
-import xarray as xr
+from sph.analysis import open_dataset
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 from sph.analysis.measured import load_measured, nrmse_against  # noqa: E402
 from sph.analysis.waves import scene_current, target_height, wave_metrics  # noqa: E402
 
-ds = xr.open_dataset(snakemake.input.probes)  # noqa: F821
+ds = open_dataset(snakemake.input.probes)  # noqa: F821
 cfg = json.loads(ds.attrs["scene_config_json"])
 pc = cfg["parts"]["piston"]
 U = scene_current(cfg, snakemake.params.U)  # noqa: F821

@@ -11,7 +11,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-import xarray as xr  # noqa: E402
+from sph.analysis import open_dataset  # noqa: E402
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 from sph.analysis.waves import gauge_harmonics, scene_current, target_height  # noqa: E402
@@ -20,7 +20,7 @@ tol = float(snakemake.params.tol)  # noqa: F821
 rows = []
 fig, ax = plt.subplots(figsize=(10, 5))
 for run, p in zip(snakemake.params.runs, snakemake.input.probes):  # noqa: F821
-    ds = xr.open_dataset(p)
+    ds = open_dataset(p)
     cfg = json.loads(ds.attrs["scene_config_json"])
     U = scene_current(cfg)
     H = target_height(cfg)

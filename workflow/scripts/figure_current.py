@@ -9,7 +9,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import xarray as xr  # noqa: E402
+from sph.analysis import open_dataset  # noqa: E402
 
 from sph.analysis.current import default_window, profile_ids  # noqa: E402
 from sph.analysis.measured import load_measured  # noqa: E402
@@ -22,7 +22,7 @@ def label(run, ds):
 
 
 def main(runs, probes, out_profile, out_startup):
-    sets = [(r, xr.open_dataset(p)) for r, p in zip(runs, probes)]
+    sets = [(r, open_dataset(p)) for r, p in zip(runs, probes)]
     fig, axs = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
     U = None
     for run, ds in sets:

@@ -18,7 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-import xarray as xr  # noqa: E402
+from sph.analysis import open_dataset  # noqa: E402
 
 from sph.analysis.current import current_metrics, profile_ids  # noqa: E402
 
@@ -66,7 +66,7 @@ def analyse(run, ds, width=10.0):
 
 
 def main(runs, probes, out_png, out_csv, out_md):
-    sets = [(r, xr.open_dataset(p)) for r, p in zip(runs, probes)]
+    sets = [(r, open_dataset(p)) for r, p in zip(runs, probes)]
     fig, axs = plt.subplots(1, 1 + len(sets), figsize=(5.5 + 4.2 * len(sets), 4.4),
                             squeeze=False)
     axs = axs[0]

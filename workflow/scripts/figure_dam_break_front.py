@@ -4,13 +4,13 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import xarray as xr  # noqa: E402
+from sph.analysis import open_dataset  # noqa: E402
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 from sph.analysis.dambreak import front_curve, front_errors, reference  # noqa: E402
 
 A = 0.146
-ds = xr.open_dataset(snakemake.input.probes)  # noqa: F821
+ds = open_dataset(snakemake.input.probes)  # noqa: F821
 T, Z = front_curve(ds, A)
 ref = reference(snakemake.input.reference)  # noqa: F821
 fig, ax = plt.subplots(figsize=(6, 4.2))

@@ -10,12 +10,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-import xarray as xr  # noqa: E402
+from sph.analysis import open_dataset  # noqa: E402
 
 
 def main(particles, probes, out_png, out_csv, run):
-    ds = xr.open_dataset(particles)
-    pr = xr.open_dataset(probes)
+    ds = open_dataset(particles)
+    pr = open_dataset(probes)
     cfg = json.loads(pr.attrs["scene_config_json"])
     dp = cfg["resolution"]["dp"]
     t = ds["time"].values

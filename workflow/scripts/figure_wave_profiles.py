@@ -11,7 +11,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-import xarray as xr  # noqa: E402
+from sph.analysis import open_dataset  # noqa: E402
 
 from sph import theory  # noqa: E402
 from sph.analysis.measured import load_measured  # noqa: E402
@@ -21,7 +21,7 @@ from sph.analysis.waves import (gauge_harmonics, phase_profile, scene_current,  
 
 
 def main(probes, out_png, U=None, gauge="g_3L"):
-    ds = xr.open_dataset(probes)
+    ds = open_dataset(probes)
     cfg = json.loads(ds.attrs["scene_config_json"])
     pc = cfg["parts"]["piston"]
     U = scene_current(cfg, U)

@@ -9,14 +9,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-import xarray as xr  # noqa: E402
+from sph.analysis import open_dataset  # noqa: E402
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 rows = []
 fig, axs = plt.subplots(3, 1, figsize=(10, 9), sharex=False)
 for run, p, sj in zip(snakemake.params.runs, snakemake.input.probes,  # noqa: F821
                       snakemake.input.summaries):  # noqa: F821
-    ds = xr.open_dataset(p)
+    ds = open_dataset(p)
     s = json.load(open(sj))
     cfg = json.loads(ds.attrs["scene_config_json"])
     rho0 = cfg["physics"]["rho0"]
