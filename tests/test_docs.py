@@ -86,3 +86,44 @@ def test_a_changed_published_number_changes_the_readme(tmp_path):
     after = publish.render_readme(text, folder=tier)
     assert after != before
     assert "+4.44 %" in after and "+4.44 %" not in before
+
+
+REPUBLISH = "snakemake --cores 2 publish --configfile config/validation.yaml"
+
+
+def _engine_mismatch(manifest_path, root=None):
+    """None when the manifest names the engine of the sph/ under root (default: the tree),
+    else the message that says so and how to republish."""
+    import json
+
+    from sph.output import source_hash
+    man = json.loads(Path(manifest_path).read_text())
+    here = source_hash(root)
+    if man["engine"] == here:
+        return None
+    return (f"{Path(manifest_path).relative_to(ROOT)} names engine {man['engine']}, the "
+            f"sph/ in the tree is engine {here}: rerun the validation tier and republish "
+            f"it with `{REPUBLISH}`")
+
+
+def test_published_tier_is_from_the_engine_in_the_tree():
+    """Every number the README quotes comes from docs/validation/tier, and its manifest
+    must name the engine hash of the code in the tree: an engine change reruns the tier
+    before it lands."""
+    msg = _engine_mismatch(ROOT / "docs" / "validation" / "tier" / "MANIFEST.json")
+    assert msg is None, msg
+
+
+def test_the_manifest_check_fails_after_an_engine_edit(tmp_path):
+    """An edited constant in a copy of sph/ gives another engine hash, and the check names
+    the command that republishes; an edited comment does not."""
+    import shutil
+    sph = tmp_path / "sph"
+    shutil.copytree(ROOT / "sph", sph, ignore=shutil.ignore_patterns("__pycache__"))
+    man = ROOT / "docs" / "validation" / "tier" / "MANIFEST.json"
+    kernel = sph / "core" / "kernel.py"
+    kernel.write_text(kernel.read_text() + "\n# a comment is not code\n")
+    assert _engine_mismatch(man, root=sph) == _engine_mismatch(man)
+    kernel.write_text(kernel.read_text().replace("return 0.0", "return 1e-30", 1))
+    msg = _engine_mismatch(man, root=sph)
+    assert msg is not None and REPUBLISH in msg

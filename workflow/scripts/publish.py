@@ -57,6 +57,15 @@ def _sha(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()[:16]
 
 
+def _relative(path) -> str:
+    """The path as the repository names it (relative to its root) where it lies inside."""
+    p = Path(path).resolve()
+    try:
+        return p.relative_to(ROOT).as_posix()
+    except ValueError:
+        return str(path)
+
+
 def copy(results: Path, dest: Path, config: Path, note: str = "") -> dict:
     """Copy RESULTS/tables and RESULTS/figures into DEST and write DEST/MANIFEST.json."""
     results, dest = Path(results), Path(dest)
@@ -85,12 +94,16 @@ def copy(results: Path, dest: Path, config: Path, note: str = "") -> dict:
             shutil.copy2(f, tmp / sub / f.name)
     manifest = {
         "engine": engines[0],
-        "config": str(Path(config)), "config_sha256": _sha(Path(config)),
+        "config": _relative(config), "config_sha256": _sha(Path(config)),
         "published_utc": datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
         "machine": {"system": platform.system(), "machine": platform.machine(),
                     "processor": platform.processor(), "python": platform.python_version()},
         "packages": {p: _version(p) for p in PACKAGES},
         "wall_s_total": round(sum(r["wall_s"] or 0.0 for r in runs.values()), 1),
+        # what Snakemake measured around each simulation (start-up and output included)
+        "benchmark_wall_s_total": round(sum(
+            float(pd.read_csv(f, sep="\t")["s"].iloc[0])
+            for f in sorted((tmp / "benchmarks").glob("simulate_*.tsv"))), 1),
         "runs": runs,
     }
     if note:
@@ -226,8 +239,10 @@ def block_summary(folder, criteria):
         fails = [c["short"] for c, v in items if _ok(c, v) is False]
         rows.append((f"`{s}`", "; ".join(parts), "pass" if not fails else
                      "**fails: " + ", ".join(fails) + "**"))
+    bench = man.get("benchmark_wall_s_total")
     head = (f"Validation tier, engine `{man['engine']}` (`{man['config']}`, "
             f"{man['wall_s_total'] / 60:.0f} min of simulation on 2 cores"
+            + (f", {bench / 60:.0f} min by Snakemake's benchmark files" if bench else "")
             + (f", published {man['published_utc'][:10]}" if man.get("published_utc") else "")
             + "). Targets are theory or, for the dam "
             "break, the digitised measurement; no Umeyama measurement is shown."
@@ -271,10 +286,11 @@ def block_performance(folder, criteria):
                      f"{float(r['particle_steps_per_s']) / 1e6:.2f}",
                      "" if b is None else f"{float(b['cpu_time']):.0f}",
                      "" if b is None else f"{float(b['mean_load']):.0f} %",
-                     "" if b is None else f"{float(b['max_rss']):.0f}"))
+                     "" if b is None else f"{float(b['max_rss']):.0f}",
+                     f"{100 * float(r['share_forces']):.0f} %" if "share_forces" in r else ""))
     return md_table(["run", "particles", "steps", "simulated [s]", "wall [s]",
                      "wall s per simulated s", "M particle-steps/s", "CPU [s]", "mean load",
-                     "memory [MB]"], rows)
+                     "memory [MB]", "pair pass"], rows)
 
 
 BLOCKS = {"summary": block_summary, "scenes": block_scenes, "performance": block_performance}
