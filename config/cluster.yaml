@@ -1,11 +1,11 @@
 # Finer resolutions, meant for a cluster (workflow/profiles/slurm):
 #   snakemake --workflow-profile workflow/profiles/slurm --configfile config/cluster.yaml
-# Estimated cost, scaled from the measured dp = 0.01 m wave_alone run (23 888 particles,
-# 86 516 steps, 2.07e9 particle-steps for 20 s; 1075 s on 2 cores at 1.9 M particle-steps/s):
+# Estimated cost, scaled from the tier's dp = 0.01 m wave_alone run (24 700 particles,
+# 27 841 steps at CFL 0.5, 6.9e8 particle-steps for 20 s; 237 s on 2 cores at 2.9 M particle-steps/s):
 # particle-steps grow as dp^-3 (particles dp^-2, steps dp^-1).
-#   dp = 0.005 m:  ~1.7e10 particle-steps per 20 s run: ~2.4 h on 2 cores, ~0.5 h at 10 M/s
-#   dp = 0.0035 m: ~4.8e10 particle-steps per run:     ~7 h on 2 cores,   ~1.3 h at 10 M/s
-# the current scenes run their default 30 s, half as long again; seven runs in all: ~30 core-hours at this machine's rate per core.
+#   dp = 0.005 m:  ~5.5e9 particle-steps per 20 s run: ~0.5 h on 2 cores, ~0.15 h at 10 M/s
+#   dp = 0.0035 m: ~1.6e10 particle-steps per run:     ~1.5 h on 2 cores, ~0.45 h at 10 M/s
+# the current scenes run their default 30 s, half as long again, with 40 % more particles; seven runs in all: ~12 core-hours at this machine's rate per core.
 results: results/cluster
 threads: 16
 scenes:

@@ -14,13 +14,16 @@ scenes:
   wave_alone_cfl02: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, t_end: 20.0, set: [physics.cfl=0.2]}
   wave_opposing_current_cfl02: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.01, set: [physics.cfl=0.2]}
   current_alone_cfl02: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.01, set: [physics.cfl=0.2]}
-  # the convergence series (dp = 0.02, 0.015, 0.01 m)
+  # the convergence series (dp = 0.015, 0.01, 0.0075 m; 0.02 m beside them)
   wave_alone_dp002: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.02, t_end: 20.0}
   wave_alone_dp015: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.015, t_end: 20.0}
   wave_following_current_dp002: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.02}
   wave_following_current_dp015: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.015}
   wave_opposing_current_dp002: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.02}
   wave_opposing_current_dp015: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.015}
+  wave_alone_dp0075: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.0075, t_end: 20.0}
+  wave_following_current_dp0075: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.0075}
+  wave_opposing_current_dp0075: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.0075}
   # the slides' start (0.82 s ramp under a rigid lid) against the default (docs/parts.md, start-up)
   wave_opposing_current_slides_start:
     scene: config/scenes/wave_opposing_current.yaml
@@ -206,8 +209,8 @@ scenes:
   hard_coarsest: {scene: config/scenes/hard/coarsest.yaml, analysis: stability}
   hard_cfl_max: {scene: config/scenes/hard/cfl_max.yaml, analysis: stability}
 convergence:
-  wave_alone: [wave_alone_dp002, wave_alone_dp015, wave_alone]
-  wave_following_current: [wave_following_current_dp002, wave_following_current_dp015, wave_following_current]
-  wave_opposing_current: [wave_opposing_current_dp002, wave_opposing_current_dp015, wave_opposing_current]
+  wave_alone: [wave_alone_dp015, wave_alone, wave_alone_dp0075]
+  wave_following_current: [wave_following_current_dp015, wave_following_current, wave_following_current_dp0075]
+  wave_opposing_current: [wave_opposing_current_dp015, wave_opposing_current, wave_opposing_current_dp0075]
 effective_region: {H_tol: 0.1}
 publish: docs/validation/full
