@@ -129,7 +129,11 @@ def coarse_current(tmp_path_factory):
     out = tmp_path_factory.mktemp("current_packing")
     rc = main(["run", "config/scenes/current_alone.yaml", "--out", str(out), "--dp", "0.04",
                "--t-end", "24", "--threads", "2", "--checkpoint-every", "0",
-               "--set", "parts.current.ramp=slides", "--set", "parts.current.rigid_lid=true"])
+               "--set", "parts.current.ramp=slides", "--set", "parts.current.rigid_lid=true",
+               # at 7 particles over the depth the scene's CFL 0.5 lets the surface stall
+               # (top/bed 0.33 against 0.70 at 0.2; dp = 0.02 m: 0.81 against 0.87):
+               # docs/notes/step-cost.md. The packing is what this checks, at CFL 0.2.
+               "--set", "physics.cfl=0.2"])
     assert rc == 0
     return open_dataset(out / "probes.nc"), json.loads((out / "summary.json").read_text())
 

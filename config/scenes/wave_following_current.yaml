@@ -9,7 +9,7 @@ resolution:
 
 physics:
   h_over_dp: 2.5          # more neighbours, less wave decay (docs/method.md, smoothing length)
-  cfl: 0.5               # 2.5 times the default step, same wave and current metrics (docs/notes/step-cost.md)
+  cfl: 0.5               # 2.5 times the default step, same metrics at dp <= 0.02 m; 0.2 coarser (docs/notes/step-cost.md)
   delta: 0.1
   alpha: 0.003            # low artificial viscosity for the waves (docs/method.md, viscosity and walls)
   wall_viscosity: 0.0     # free-slip walls: no boundary layer under the current (docs/method.md, viscosity and walls)
