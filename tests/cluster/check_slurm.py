@@ -21,6 +21,12 @@ import pandas as pd
 TIMING = {"wall_s", "particle_steps_per_s", "wall_s_per_simulated_s", "wall_seconds"}
 
 
+def is_timing(col: str) -> bool:
+    """A column of measured time (wall seconds, rates, each stage's share of the wall
+    time), which differs between any two runs; everything else must be equal."""
+    return col in TIMING or col.startswith("share_")
+
+
 def slurm_jobs(log: Path) -> list[str]:
     return re.findall(r"submitted with SLURM jobid (\d+)", log.read_text())
 
@@ -51,7 +57,7 @@ def compare_tables(a: Path, b: Path) -> list[str]:
             problems.append(f"{name}: columns or rows differ")
             continue
         for col in x.columns:
-            if col in TIMING:
+            if is_timing(col):
                 continue
             for u, v in zip(x[col], y[col]):
                 if isinstance(u, float) and isinstance(v, float):
