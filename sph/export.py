@@ -19,6 +19,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 import xarray as xr
+
 from .analysis import open_dataset
 
 FIELDS = ("u", "w", "rho", "p", "kind")

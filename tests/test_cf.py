@@ -2,8 +2,9 @@
 
 A short run of the opposing-current scene (every part, so every part's series and
 attributes are in the file) writes probes.nc and particles.nc; the checker must find no
-error in either. Its warnings are listed in docs/parts.md (output files)."""
+error in either. Its warnings are listed in docs/method.md (Output)."""
 import json
+
 import pytest
 
 from sph.analysis import open_dataset

@@ -11,8 +11,8 @@ import json
 
 import numpy as np
 import pytest
-from sph.analysis import open_dataset
 
+from sph.analysis import open_dataset
 from sph.cli import main
 from sph.config import load_scene
 from sph.core import kinds

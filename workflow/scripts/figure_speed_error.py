@@ -39,7 +39,7 @@ df.to_csv(snakemake.output.csv, index=False)  # noqa: F821
 
 
 def front(d):
-    """The runs no other run of the same kind beats on both cost and error, cheapest first."""
+    """The runs of ``d`` that no other run of ``d`` beats on both cost and error, cheapest first."""
     d = d.sort_values(["wall_s_per_simulated_s", "error"])
     keep, best = [], float("inf")
     for i, r in d.iterrows():

@@ -102,8 +102,7 @@ def copy(results: Path, dest: Path, config: Path, note: str = "") -> dict:
         "wall_s_total": round(sum(r["wall_s"] or 0.0 for r in runs.values()), 1),
         # what Snakemake measured around each simulation (start-up and output included)
         "benchmark_wall_s_total": round(sum(
-            float(pd.read_csv(f, sep="\t")["s"].iloc[0])
-            for f in sorted((tmp / "benchmarks").glob("simulate_*.tsv"))), 1),
+            float(b["s"]) for b in (_benchmark(tmp, r) for r in runs) if b is not None), 1),
         "runs": runs,
     }
     if note:
