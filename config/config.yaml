@@ -10,7 +10,7 @@ scenes:
   current_alone: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.01, snapshot_every: 5.0}
   wave_following_current: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.01}
   wave_opposing_current: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.01}
-  # the time-step lever: the scenes at the schema's default CFL 0.2, against their 0.5 (docs/notes/step-cost.md)
+  # the time-step lever: the scenes at the schema's default CFL 0.2, against their 0.5 (0.4 with waves on a current; docs/notes/step-cost.md)
   wave_alone_cfl02: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, t_end: 20.0, set: [physics.cfl=0.2]}
   wave_opposing_current_cfl02: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.01, set: [physics.cfl=0.2]}
   current_alone_cfl02: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.01, set: [physics.cfl=0.2]}

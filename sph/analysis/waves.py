@@ -17,6 +17,7 @@ import math
 import numpy as np
 
 from .. import theory
+from .current import profile_ids
 
 
 def harmonic_fit(t, y, omega, n_harm=2, slow_degree=0):
@@ -169,8 +170,18 @@ def fit_window(ds, gauge_ids, omega, t0, t1):
 
 
 def wave_metrics(ds, H, T, d, U=0.0, gauge="g_3L",
-                 array=("g_3L", "g_3L+L/10", "g_3L+L/4"), x_range=(0.9, 4.5)):
-    """The error metrics of a wave run against Fenton theory at (H, T, d, U)."""
+                 array=("g_3L", "g_3L+L/10", "g_3L+L/4"), x_range=None):
+    """The error metrics of a wave run against Fenton theory at (H, T, d, U).
+
+    L and the decay are fitted over the gauges in ``x_range``: by default 0.9-4.5 m, and
+    from 0.7 m past the opening nearer the paddle where the run has a current generator
+    (1.5 m in the Umeyama scenes), so that the fit leaves out the change of the waves over
+    the opening (docs/method.md, height along the tank)."""
+    if x_range is None:
+        x_range = (0.9, 4.5)
+        if "current_x_inlet" in ds.attrs:
+            x_open = min(float(ds.attrs["current_x_inlet"]), float(ds.attrs["current_x_outlet"]))
+            x_range = (max(0.9, x_open + 0.7 - 1e-9), 4.5)
     omega = 2 * math.pi / T
     fen = theory.FentonCurrent(H, T, d, U)
     rows = [r for r in gauge_harmonics(ds, T, d, U) if np.isfinite(r["H1"])]
@@ -185,9 +196,11 @@ def wave_metrics(ds, H, T, d, U=0.0, gauge="g_3L",
     x_a, B_a = fit_window(ds, array, omega, g["t0"], g["t1"])
     refl = reflection(x_a, B_a, omega, d, U)
     gi = list(map(str, ds["gauge"].values)).index(gauge)
-    z = ds["probe_z"].values
+    ids = list(map(str, ds["probe"].values))
+    cols = [ids.index(p) for p in profile_ids(ds)]
+    z = ds["probe_z"].values[cols]
     st = [velocity_stats(ds["time"].values, ds["u"].values[:, i], ds["eta"].values[:, gi],
-                         omega, g["t0"], g["t1"]) for i in range(len(z))]
+                         omega, g["t0"], g["t1"]) for i in cols]
     uc, ut = fen.crest_trough_u(z)
     scale = np.ptp(np.r_[uc, ut])
     crest = np.array([s["crest"] for s in st])

@@ -46,6 +46,7 @@ def all_targets():
     if runs_of("wave"):
         out.append(f"{RESULTS}/tables/waves.csv")
         out += expand("{res}/figures/wave_profiles_{run}.png", res=RESULTS, run=runs_of("wave"))
+        out += expand("{res}/figures/along_tank_{run}.png", res=RESULTS, run=runs_of("wave"))
     if runs_of("current"):
         out += [f"{RESULTS}/tables/currents.csv", f"{RESULTS}/figures/current_profiles.png",
                 f"{RESULTS}/figures/current_startup.png"]

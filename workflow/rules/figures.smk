@@ -30,6 +30,21 @@ rule figure_wave_profiles:
         "../scripts/figure_wave_profiles.py"
 
 
+rule figure_along_tank:
+    """H(x) / H_target with the factors of H at 3L, and the current along the tank."""
+    input:
+        code=ANALYSIS_CODE,
+        metrics=f"{RESULTS}/metrics/wave_{{scene}}.json",
+    output:
+        png=report(f"{RESULTS}/figures/along_tank_{{scene}}.png", category="figures"),
+    log:
+        f"{RESULTS}/logs/figure_along_tank_{{scene}}.log",
+    conda:
+        "../envs/sph.yaml"
+    script:
+        "../scripts/figure_along_tank.py"
+
+
 rule absorption:
     """Incident height at 3L from the three-gauge split, per absorption mode: table + figure."""
     input:

@@ -14,6 +14,7 @@ import numpy as np  # noqa: E402
 from sph.analysis import open_dataset  # noqa: E402
 
 from sph import theory  # noqa: E402
+from sph.analysis.current import profile_ids  # noqa: E402
 from sph.analysis.measured import load_measured  # noqa: E402
 from sph.analysis.waves import (gauge_harmonics, phase_profile, scene_current,  # noqa: E402
                                 target_height,
@@ -52,9 +53,11 @@ def main(probes, out_png, U=None, gauge="g_3L"):
     ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
     ax = axs[1]
-    z = ds["probe_z"].values
+    ids = list(map(str, ds["probe"].values))
+    cols = [ids.index(p) for p in profile_ids(ds)]
+    z = ds["probe_z"].values[cols]
     stats = [velocity_stats(ds["time"].values, ds["u"].values[:, i], ds["eta"].values[:, g],
-                            omega, t0, t1) for i in range(len(z))]
+                            omega, t0, t1) for i in cols]
     uc, ut = fen.crest_trough_u(z)
     sc = st.velocity(0.0, z, 0.0)[0]
     stt = st.velocity(st.L / 2, z, 0.0)[0]

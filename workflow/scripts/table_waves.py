@@ -7,10 +7,20 @@ sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 df = pd.DataFrame([json.load(open(f)) for f in snakemake.input])  # noqa: F821
 if "U_m_s" not in df:
     df["U_m_s"] = 0.0
-df = df[["run", "U_m_s", "dp_m", "H_over_dp", "H_gauge_m", "H_rel_error", "L_phases_m", "L_fenton_m",
-         "L_rel_error", "Kr", "decay_per_wavelength", "u_crest_nrmse", "u_trough_nrmse",
-         "u_mean_nrmse", "mean_level_m", "window_s", "particles", "wall_s",
-         "wall_s_per_simulated_s", "particle_steps_per_s"]]
+# the factors of H at 3L (sph/analysis/along.py): the paddle's height against linear theory
+# for the stroke it drove, that stroke against the paddle's law, the change onto the current
+# against wave action with the measured current, the decay on the current against the decay
+# in still water at the same dp (a run without a current in the same table)
+still = (df[df["U_m_s"] == 0.0].sort_values("run", key=lambda r: r != "wave_alone")
+         .groupby("dp_m")["decay_per_wavelength"].first())
+df["decay_still_same_dp"] = df["dp_m"].map(still)
+df = df.reindex(columns=[
+    "run", "U_m_s", "dp_m", "H_over_dp", "H_gauge_m", "H_rel_error", "L_phases_m", "L_fenton_m",
+    "L_rel_error", "Kr", "decay_per_wavelength", "u_crest_nrmse", "u_trough_nrmse",
+    "u_mean_nrmse", "mean_level_m", "window_s",
+    "H_still_rel_error", "stroke_rel_to_law", "growth_onto_current", "growth_theory",
+    "U_weighted_m_s", "decay_on_current_per_wavelength", "decay_still_same_dp",
+    "particles", "wall_s", "wall_s_per_simulated_s", "particle_steps_per_s"])
 df.to_csv(snakemake.output.csv, index=False)  # noqa: F821
 with open(snakemake.output.md, "w") as fh:  # noqa: F821
     fh.write("Wave runs against Fenton stream-function theory (theory, not measurement)\n\n")

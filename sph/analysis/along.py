@@ -1,0 +1,204 @@
+"""The wave height along the tank, factor by factor (docs/method.md, height along the tank).
+
+A wave run's height at x = 3L is the product of three factors, each measured here on its own:
+
+1. **The paddle.** The first-harmonic stroke S actually driven (``paddle_x``, fitted with a
+   slow quadratic beside the harmonics) times the piston's linear transfer function
+   Q(k0 d) is the height linear theory gives for that stroke. ``H_still`` is the mean
+   first-harmonic height of the gauges in still water past the near field: 0.5-1 L from the
+   paddle in waves alone; in the current scenes from 0.4 m to 0.1 m before the opening nearer
+   the paddle (0.4-0.7 m in the Umeyama scenes), where the current has not yet started.
+2. **The change onto the current.** ``H_on`` is the height on the current extrapolated back
+   to the middle of the opening from the exponential fit over the gauges 0.7 m or more past
+   the opening (to 4.5 m); growth = H_on / H_still - 1. Its theory is wave action with the
+   current measured at the stations on the current, over that at the stations upstream of
+   the opening (the flow into the opening reaches a little upstream): the cosh 2kz-weighted
+   mean of the time-mean velocity profile, the current a linear wave feels to first order in
+   its shear. The still-water decay over the 0.3-0.6 m between the still gauges and the opening
+   is not removed (about 0.4 % at 1.6 % a wavelength).
+3. **The decay on the current**: 1 - exp(slope L) of that fit, against the decay in still
+   water at the same resolution (the wave-alone run's fit over 0.9-4.5 m).
+
+The incident height comes from the three-gauge split (``reflection``) over each gauge and its
+next two, with the wavenumbers of the local current, and belongs to the middle of the three;
+with K_r below 1 % it differs from the gauges' own heights by well under 1 %.
+"""
+from __future__ import annotations
+
+import json
+import math
+import re
+
+import numpy as np
+
+from .. import theory
+from .waves import gauge_harmonics, harmonic_fit, reflection
+
+STATION = re.compile(r"^s(?P<x>[0-9.]+)_z(?P<z>[0-9.]+)$")
+
+
+def cosh_weighted_mean(z, u, k):
+    """The cosh 2kz-weighted mean of a profile u(z), z above the bed: the current that a
+    linear wave of wavenumber k feels in a weakly sheared flow (Kirby and Chen 1989, first
+    order in the shear)."""
+    z = np.asarray(z, float)
+    u = np.asarray(u, float)
+    ok = np.isfinite(u)
+    w = np.cosh(2.0 * k * z[ok])
+    return float(np.sum(w * u[ok]) / np.sum(w))
+
+
+def station_currents(ds, t0, t1, k):
+    """Per station (probes named s<x>_z<z>, and the 3L profile u_z<z>): x, the depth mean and
+    the cosh 2kz-weighted mean of the time-mean u over [t0, t1]."""
+    t = ds["time"].values
+    m = (t >= t0) & (t <= t1)
+    ids = list(map(str, ds["probe"].values))
+    px = ds["probe_x"].values
+    pz = ds["probe_z"].values
+    groups = {}
+    for i, pid in enumerate(ids):
+        if STATION.match(pid) or pid.startswith("u_z"):
+            groups.setdefault(round(float(px[i]), 6), []).append(i)
+    rows = []
+    for x, cols in sorted(groups.items()):
+        cols = sorted(cols, key=lambda i: pz[i])
+        u = np.nanmean(ds["u"].values[m][:, cols], axis=0)
+        rows.append({"x": x, "z": pz[cols].tolist(), "u": u.tolist(),
+                     "U_depth_mean": float(np.nanmean(u)),
+                     "U_weighted": cosh_weighted_mean(pz[cols], u, k)})
+    return rows
+
+
+def opening_length(ds):
+    """The current's opening along the bed, D / sin(theta) in whole columns of dp [m]."""
+    c = json.loads(ds.attrs["scene_config_json"])["parts"]["current"]
+    dp = float(ds.attrs["dp_m"])
+    return round(c["D"] / math.sin(math.radians(c["theta_deg"])) / dp) * dp
+
+
+def paddle_stroke(ds, T, t0, t1):
+    """The first-harmonic stroke 2 |B_1| of the paddle over [t0, t1] [m]."""
+    t = ds["time"].values
+    m = (t >= t0) & (t <= t1)
+    _, B = harmonic_fit(t[m], ds["paddle_x"].values[m], 2 * math.pi / T, slow_degree=2)
+    return 2.0 * abs(B[0])
+
+
+def along_tank(ds, T, d, U=0.0, H_target=None, g=9.81):
+    """Heights along the tank and the three factors of the module docstring."""
+    omega = 2 * math.pi / T
+    k0 = theory.wavenumber(omega, d, 0.0, g)
+    L0 = 2 * math.pi / k0
+    has_current = "current_x_inlet" in ds.attrs
+    rows = [r for r in gauge_harmonics(ds, T, d, U, g=g) if np.isfinite(r["H1"])]
+    rows.sort(key=lambda r: r["x"])
+    xs = np.array([r["x"] for r in rows])
+    # the current at the stations, over the window of the 3L gauge
+    g3 = next((r for r in rows if r["gauge"] == "g_3L"), rows[-1])
+    kU = theory.wavenumber(omega, d, U, g)
+    st = station_currents(ds, g3["t0"], g3["t1"], kU) if has_current else []
+    if st:
+        sx = np.array([s["x"] for s in st])
+        sU = np.array([s["U_weighted"] for s in st])
+        U_at = lambda x: float(np.interp(x, sx, sU))  # noqa: E731
+    else:
+        U_at = lambda x: 0.0  # noqa: E731
+    # incident height: three-gauge split over each gauge and its next two, where the three
+    # lie within 0.6 m of each other and on one side of the opening (or its far edge)
+    if has_current:
+        x_open = min(float(ds.attrs["current_x_inlet"]), float(ds.attrs["current_x_outlet"]))
+        edges = (x_open, x_open + opening_length(ds))
+    else:
+        x_open, edges = math.nan, ()
+    side = lambda x: sum(x >= e for e in edges)  # noqa: E731
+    for i, r in enumerate(rows):
+        r["U_local"] = U_at(r["x"])
+        r["H_incident"] = math.nan
+        if i + 2 < len(rows):
+            trio = rows[i:i + 3]
+            if (trio[2]["x"] - trio[0]["x"] > 0.6
+                    or len({side(q["x"]) for q in trio}) > 1):
+                continue
+            t0 = max(q["t0"] for q in trio)
+            t1 = min(q["t1"] for q in trio)
+            if t1 - t0 >= 2 * T - 1e-9:
+                t = ds["time"].values
+                msk = (t >= t0) & (t <= t1)
+                ids = list(map(str, ds["gauge"].values))
+                B = [harmonic_fit(t[msk], ds["eta"].values[msk, ids.index(q["gauge"])],
+                                  omega)[1][0] for q in trio]
+                Ul = float(np.mean([U_at(q["x"]) for q in trio]))
+                r["H_incident"] = reflection([q["x"] for q in trio], B, omega, d, Ul,
+                                             g)["H_incident"]
+                r["x_incident"] = float(np.mean([q["x"] for q in trio]))
+    # each incident height belongs to the middle of its three gauges
+    Hinc = np.array([r["H_incident"] for r in rows])
+    H1 = np.array([r["H1"] for r in rows])
+    ok = np.isfinite(Hinc)
+    Huse = np.where(ok, Hinc, H1)
+    xuse = np.array([r.get("x_incident", r["x"]) for r in rows])
+    # 1. the paddle
+    if has_current:
+        still = (min(0.5 * L0, x_open - 0.4), min(L0, x_open - 0.1))
+    else:
+        still = (0.5 * L0, L0)
+    ms = (xuse >= still[0] - 1e-9) & (xuse <= still[1] + 1e-9)
+    if ms.sum() == 0:
+        raise ValueError(f"no gauge in the still-water range {still[0]:.3f}-{still[1]:.3f} m")
+    H_still = float(np.mean(Huse[ms]))
+    srows = [r for r, k in zip(rows, ms) if k]
+    S = paddle_stroke(ds, T, max(r["t0"] for r in srows), min(r["t1"] for r in srows))
+    Q = theory.piston_transfer(k0, d)
+    paddle_H = float(ds.attrs.get("paddle_H", math.nan))
+    out = {
+        "x_still_m": list(still), "H_still_m": H_still, "stroke_m": S,
+        "H_linear_for_stroke_m": S * Q,
+        "H_still_rel_error": H_still / (S * Q) - 1.0,
+        "stroke_rel_to_law": S * Q / paddle_H - 1.0 if math.isfinite(paddle_H) else math.nan,
+        "paddle_H_m": paddle_H,
+    }
+    # 2. and 3. on the current
+    fen_k = theory.wavenumber(omega, d, U, g)
+    L_cur = 2 * math.pi / fen_k
+    if has_current:
+        x_ref = x_open + 0.5 * opening_length(ds)
+        mc = (xuse >= x_open + 0.7 - 1e-9) & (xuse <= 4.5)
+        slope, icpt = np.polyfit(xuse[mc], np.log(Huse[mc]), 1)
+        H_on = float(math.exp(icpt + slope * x_ref))
+        on = [s for s in st if x_open + 0.7 - 1e-9 <= s["x"] <= 4.5]
+        U_w = float(np.mean([s["U_weighted"] for s in on])) if on else U
+        U_dm = float(np.mean([s["U_depth_mean"] for s in on])) if on else U
+        # the still water is not quite still: the flow into the opening reaches upstream
+        off = [s for s in st if s["x"] < x_open]
+        U_s = float(np.mean([s["U_weighted"] for s in off])) if off else 0.0
+        ratio = (theory.wave_action_ratio(omega, d, U_w, g)
+                 / theory.wave_action_ratio(omega, d, U_s, g))
+        out.update({
+            "x_ref_m": x_ref, "H_on_m": H_on,
+            "growth_onto_current": H_on / H_still - 1.0,
+            "growth_theory": ratio - 1.0, "U_still_weighted_m_s": U_s,
+            "growth_theory_nominal_U": theory.wave_action_ratio(omega, d, U, g) - 1.0,
+            "U_weighted_m_s": U_w, "U_depth_mean_m_s": U_dm,
+            "decay_on_current_per_wavelength": 1.0 - math.exp(slope * L_cur),
+        })
+    out["gauges"] = [{"gauge": r["gauge"], "x": r["x"], "H1": r["H1"],
+                      "H_incident": r["H_incident"], "x_incident": r.get("x_incident", r["x"]),
+                      "U_local": r["U_local"]} for r in rows]
+    out["stations"] = st
+    if H_target is not None:
+        out["H_target_m"] = float(H_target)
+    return out
+
+
+def theory_curve(x, stations, H_still, U_still, omega, d, g=9.81):
+    """Wave action from the measured still height with the measured local current, no decay:
+    H(x) = H_still ratio(U_weighted(x)) / ratio(U_still)."""
+    x = np.asarray(x, float)
+    if not stations:
+        return np.full_like(x, H_still)
+    sx = np.array([s["x"] for s in stations])
+    sU = np.array([s["U_weighted"] for s in stations])
+    r0 = theory.wave_action_ratio(omega, d, U_still, g)
+    return np.array([H_still * theory.wave_action_ratio(omega, d, float(np.interp(xi, sx, sU)), g)
+                     / r0 for xi in x])

@@ -1,0 +1,87 @@
+"""The factors of the height along the tank (sph.analysis.along) on a synthetic run with
+known answers: a paddle stroke, a still-water height, a growth onto a current and a decay."""
+import json
+import math
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from sph import theory
+from sph.analysis.along import along_tank, cosh_weighted_mean
+
+T, D, W_ = 1.0, 0.30, 2 * math.pi
+X_OPEN, DP = 0.8, 0.01
+CUR = {"D": 0.3, "theta_deg": 45.0}
+OPEN_LEN = round(0.3 / math.sin(math.radians(45.0)) / DP) * DP
+
+
+def synthetic_run(U, H0, growth, decay_per_L, stroke, paddle_H, shear=0.0):
+    """Gauges and station probes of a run whose waves have height H0 in still water, H0 (1 +
+    growth) at the middle of the opening and decay_per_L a wavelength on a current U beyond."""
+    t = np.arange(0.0, 30.0, 0.025)
+    k0 = theory.wavenumber(W_, D, 0.0)
+    k = theory.wavenumber(W_, D, U)
+    L = 2 * math.pi / k
+    x_ref = X_OPEN + 0.5 * OPEN_LEN
+    xs = np.r_[np.round(np.arange(0.1, 1.51, 0.1), 2), np.arange(1.75, 3.8, 0.25), 4.119, 4.268]
+    ids = [f"g_{x:.3f}" for x in xs]
+    ids[-2] = "g_3L"
+    eta = np.zeros((t.size, xs.size))
+    for i, x in enumerate(xs):
+        if x < X_OPEN:
+            h, kk = H0, k0
+        elif x > X_OPEN + OPEN_LEN:
+            h = H0 * (1 + growth) * (1 - decay_per_L) ** ((x - x_ref) / L)
+            kk = k
+        else:  # over the opening: no gauge's height is used there
+            h, kk = H0 * (1 + 0.5 * growth), 0.5 * (k0 + k)
+        eta[:, i] = 0.5 * h * np.cos(kk * x - W_ * t)
+    sx = np.array([0.3, 0.6, 1.5, 2.0, 2.5, 3.0, 3.5])
+    zs = 0.03 * np.arange(1, 10)
+    pids, px, pz, u = [], [], [], []
+    for x in sx:
+        for z in zs:
+            pids.append(f"s{x:.2f}_z{z:.2f}")
+            px.append(x)
+            pz.append(z)
+            u.append(0.0 if x < X_OPEN else U + shear * (z - 0.15))
+    uu = np.tile(np.array(u)[None, :], (t.size, 1))
+    paddle_x = 0.5 * stroke * np.sin(W_ * t) + 1e-4 * (t / 30.0) ** 2
+    cfg = {"parts": {"current": dict(CUR, U=U)}}
+    ds = xr.Dataset(
+        {"eta": (("time", "gauge"), eta), "u": (("time", "probe"), uu),
+         "paddle_x": (("time",), paddle_x)},
+        coords={"time": t, "gauge": ids, "gauge_x": ("gauge", xs), "probe": pids,
+                "probe_x": ("probe", np.array(px)), "probe_z": ("probe", np.array(pz))},
+        attrs={"current_x_inlet": X_OPEN, "current_x_outlet": 6.9, "current_t0": 0.0,
+               "dp_m": DP, "paddle_H": paddle_H, "scene_config_json": json.dumps(cfg)})
+    return ds
+
+
+@pytest.mark.parametrize("U", [0.08, -0.08])
+def test_along_tank_recovers_each_factor(U):
+    k0 = theory.wavenumber(W_, D, 0.0)
+    Q = theory.piston_transfer(k0, D)
+    stroke = 0.0200
+    H0 = 1.03 * stroke * Q           # 3 % over linear theory for the stroke
+    paddle_H = stroke * Q / 1.05     # the stroke 5 % over the law's
+    r = along_tank(synthetic_run(U, H0, growth=0.07, decay_per_L=0.02, stroke=stroke,
+                                 paddle_H=paddle_H), T, D, U)
+    assert r["stroke_m"] == pytest.approx(stroke, rel=2e-3)
+    assert r["H_still_rel_error"] == pytest.approx(0.03, abs=2e-3)
+    assert r["stroke_rel_to_law"] == pytest.approx(0.05, abs=2e-3)
+    assert r["growth_onto_current"] == pytest.approx(0.07, abs=2e-3)
+    assert r["decay_on_current_per_wavelength"] == pytest.approx(0.02, abs=1e-3)
+    assert r["U_weighted_m_s"] == pytest.approx(U, abs=1e-12)
+    assert r["growth_theory"] == pytest.approx(theory.wave_action_ratio(W_, D, U) - 1, rel=1e-9)
+
+
+def test_cosh_weighting_leans_to_the_surface():
+    z = 0.03 * np.arange(1, 10)
+    k = theory.wavenumber(W_, D, 0.0)
+    assert cosh_weighted_mean(z, np.full(z.size, 0.08), k) == pytest.approx(0.08, rel=1e-12)
+    u = 0.08 + 0.1 * (z - 0.15)                     # faster at the surface
+    w = np.cosh(2 * k * z)
+    assert cosh_weighted_mean(z, u, k) == pytest.approx(np.sum(w * u) / np.sum(w), rel=1e-12)
+    assert cosh_weighted_mean(z, u, k) > np.mean(u) + 0.004
