@@ -9,6 +9,7 @@ import xarray as xr
 
 from sph import theory
 from sph.analysis.along import along_tank, cosh_weighted_mean
+from sph.analysis.transition import current_transition, transition_over_profile
 
 T, D, W_ = 1.0, 0.30, 2 * math.pi
 X_OPEN, DP = 0.8, 0.01
@@ -16,7 +17,7 @@ CUR = {"D": 0.3, "theta_deg": 45.0}
 OPEN_LEN = round(0.3 / math.sin(math.radians(45.0)) / DP) * DP
 
 
-def synthetic_run(U, H0, growth, decay_per_L, stroke, paddle_H, shear=0.0):
+def synthetic_run(U, H0, growth, decay_per_L, stroke, paddle_H, shear=0.0, kr_still=0.0):
     """Gauges and station probes of a run whose waves have height H0 in still water, H0 (1 +
     growth) at the middle of the opening and decay_per_L a wavelength on a current U beyond."""
     t = np.arange(0.0, 30.0, 0.025)
@@ -37,6 +38,8 @@ def synthetic_run(U, H0, growth, decay_per_L, stroke, paddle_H, shear=0.0):
         else:  # over the opening: no gauge's height is used there
             h, kk = H0 * (1 + 0.5 * growth), 0.5 * (k0 + k)
         eta[:, i] = 0.5 * h * np.cos(kk * x - W_ * t)
+        if x < X_OPEN:  # the wave the opening sends back
+            eta[:, i] += 0.5 * h * kr_still * np.cos(-k0 * x - W_ * t + 0.7)
     sx = np.array([0.3, 0.6, 1.5, 2.0, 2.5, 3.0, 3.5])
     zs = 0.03 * np.arange(1, 10)
     pids, px, pz, u = [], [], [], []
@@ -75,6 +78,26 @@ def test_along_tank_recovers_each_factor(U):
     assert r["decay_on_current_per_wavelength"] == pytest.approx(0.02, abs=1e-3)
     assert r["U_weighted_m_s"] == pytest.approx(U, abs=1e-12)
     assert r["growth_theory"] == pytest.approx(theory.wave_action_ratio(W_, D, U) - 1, rel=1e-9)
+    # an abrupt step sends a few per cent of the height back and passes a little less
+    gap = r["growth_theory"] - r["growth_theory_abrupt_step"]
+    assert 2e-4 < gap < 3e-3
+
+
+def test_along_tank_reads_the_reflection_off_the_opening():
+    k0 = theory.wavenumber(W_, D, 0.0)
+    H0 = 0.02 * theory.piston_transfer(k0, D)
+    clean = along_tank(synthetic_run(-0.08, H0, 0.1, 0.01, 0.02, H0), T, D, -0.08)
+    r = along_tank(synthetic_run(-0.08, H0, 0.1, 0.01, 0.02, H0, kr_still=0.04), T, D, -0.08)
+    assert clean["Kr_before_opening"] < 2e-3
+    assert r["Kr_before_opening"] == pytest.approx(0.04, abs=1e-3)
+    # the split keeps the incident height: the still height does not move with the reflection
+    assert r["H_still_rel_error"] == pytest.approx(clean["H_still_rel_error"], abs=1e-3)
+    # the theory's reflection off the stations' current: still to 0.6 m, -0.08 m/s from 1.5 m
+    x = [s["x"] for s in r["stations"]]
+    assert x[:3] == [0.3, 0.6, 1.5]
+    ramp = transition_over_profile(W_, D, [0.6, 1.5], [0.0, -0.08])
+    assert r["Kr_theory_transition"] == pytest.approx(ramp["reflection"], rel=1e-6)
+    assert 1e-3 < ramp["reflection"] < current_transition(W_, D, 0.0, -0.08, 0.0)["reflection"]
 
 
 def test_cosh_weighting_leans_to_the_surface():

@@ -35,13 +35,14 @@ def test_period_mean_removes_the_wave_and_follows_a_ramp():
     assert len(m._t) < 1.0 / 2e-4 + 3
 
 
-def _quiet_paddle(dp, slow_filter, t_end=40.0, dt=1e-3, kick=0.005):
+def _quiet_paddle(dp, slow_filter, t_end=40.0, dt=1e-3, kick=0.005, extra=()):
     cfg = load_scene("config/scenes/absorbing_paddle.yaml",
                      [f"resolution.dp={dp}", f"parts.piston.slow_filter={slow_filter}",
-                      "parts.piston.absorption=seed"])
+                      "parts.piston.absorption=seed", *extra])
     p = Piston(cfg, constants(cfg))
     p.measure = lambda sim: 0.0      # still water at the gauge
-    p.target = lambda t: 0.0         # no wave asked for
+    p.target = lambda t: 0.0         # no wave asked for, at the face
+    p.target_at_gauge = lambda t: 0.0  # nor at the gauge
     sim = types.SimpleNamespace(paddle_u=0.0)
     xs, t = [], 0.0
     for i in range(int(round(t_end / dt))):
@@ -64,8 +65,9 @@ def test_seed_law_returns_a_displaced_paddle_to_rest(dp):
 
 @pytest.mark.parametrize("dp", [0.02, 0.01])
 def test_first_order_high_pass_makes_the_slow_loop_grow(dp):
-    # the earlier first-order scheme: loop gain 1.03 (dp 0.02) and 1.39 (dp 0.01)
-    x = _quiet_paddle(dp, "first_order")
+    # the earlier first-order scheme with the earlier gauge 3 dp from the face: loop gain
+    # 1.03 (dp 0.02) and 1.39 (dp 0.01)
+    x = _quiet_paddle(dp, "first_order", extra=("parts.piston.gauge_offset_dp=3",))
     assert np.max(np.abs(x[len(x) // 2:])) > 0.03    # a 5 mm kick grows past 30 mm
 
 

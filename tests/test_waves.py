@@ -41,3 +41,15 @@ def test_paddle_stays_bounded(wave_run):
     # the oscillation is the linear stroke; the slow offset must stay well inside d/2
     assert np.max(np.abs(x)) < 0.5 * 0.30 - 1e-6
     assert abs(wave_run["paddle_x_mean"].values[-1]) < 0.10
+
+
+def test_paddle_drives_the_stroke_its_law_asks_for(wave_run):
+    """The face gauge must read the outgoing wave as it is: a gauge whose kernel reaches the
+    paddle's particles (3 dp from the face) reads it low, and the absorption then drives a
+    stroke 5 % (dp = 0.02 m) to 7 % (0.01 m) longer than the law's; at 2h + dp with the
+    target taken where the gauge is, the stroke is within 1 % (docs/notes/paddle-face-gauge.md)."""
+    from sph.analysis.along import paddle_stroke
+    k = theory.wavenumber(2 * math.pi, 0.30)
+    law = 0.0234 / theory.piston_transfer(k, 0.30)
+    S = paddle_stroke(wave_run, 1.0, 5.0, 11.0)
+    assert S / law - 1.0 == pytest.approx(0.0, abs=0.025)

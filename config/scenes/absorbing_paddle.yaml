@@ -12,7 +12,7 @@ physics:
   h_over_dp: 2.5          # more neighbours, less wave decay (docs/method.md, smoothing length)
   cfl: 0.5               # 2.5 times the default step, same wave and current metrics (docs/notes/step-cost.md)
   delta: 0.1
-  alpha: 0.003            # low artificial viscosity for the waves (docs/method.md, viscosity and walls)
+  alpha: 0.001            # the waves' decay along the tank is mostly this viscosity (docs/notes/paddle-face-gauge.md)
   wall_viscosity: 0.0     # free-slip walls (docs/method.md, viscosity and walls)
   eps: 0.0                # no XSPH: it compacts long runs in the closed tank (docs/notes/smoothing-length-and-xsph.md)
 

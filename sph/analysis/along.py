@@ -20,8 +20,11 @@ A wave run's height at x = 3L is the product of three factors, each measured her
    water at the same resolution (the wave-alone run's fit over 0.9-4.5 m).
 
 The incident height comes from the three-gauge split (``reflection``) over each gauge and its
-next two, with the wavenumbers of the local current, and belongs to the middle of the three;
-with K_r below 1 % it differs from the gauges' own heights by well under 1 %.
+next two (its two before where the next two cross the opening), with the wavenumbers of the
+local current, and belongs to the middle of the three. The opening sends a few per cent of
+the height back (``sph.analysis.transition``), so the still gauges' own heights swing by as
+much along the standing pattern; the split takes it out, and ``Kr_before_opening`` is what
+it measured, beside the linear theory's reflection off the measured current's transition.
 """
 from __future__ import annotations
 
@@ -32,6 +35,7 @@ import re
 import numpy as np
 
 from .. import theory
+from .transition import current_transition, transition_over_profile
 from .waves import gauge_harmonics, harmonic_fit, reflection
 
 STATION = re.compile(r"^s(?P<x>[0-9.]+)_z(?P<z>[0-9.]+)$")
@@ -112,27 +116,32 @@ def along_tank(ds, T, d, U=0.0, H_target=None, g=9.81):
     else:
         x_open, edges = math.nan, ()
     side = lambda x: sum(x >= e for e in edges)  # noqa: E731
+    t = ds["time"].values
+    ids = list(map(str, ds["gauge"].values))
     for i, r in enumerate(rows):
         r["U_local"] = U_at(r["x"])
         r["H_incident"] = math.nan
-        if i + 2 < len(rows):
-            trio = rows[i:i + 3]
-            if (trio[2]["x"] - trio[0]["x"] > 0.6
+        # the gauge and its next two; failing that (the last gauges before the opening or
+        # the tank's end), the gauge and its two before
+        for trio in (rows[i:i + 3], rows[max(i - 2, 0):i + 1]):
+            if (len(trio) < 3 or trio[2]["x"] - trio[0]["x"] > 0.6
                     or len({side(q["x"]) for q in trio}) > 1):
                 continue
             t0 = max(q["t0"] for q in trio)
             t1 = min(q["t1"] for q in trio)
-            if t1 - t0 >= 2 * T - 1e-9:
-                t = ds["time"].values
-                msk = (t >= t0) & (t <= t1)
-                ids = list(map(str, ds["gauge"].values))
-                B = [harmonic_fit(t[msk], ds["eta"].values[msk, ids.index(q["gauge"])],
-                                  omega)[1][0] for q in trio]
-                Ul = float(np.mean([U_at(q["x"]) for q in trio]))
-                r["H_incident"] = reflection([q["x"] for q in trio], B, omega, d, Ul,
-                                             g)["H_incident"]
-                r["x_incident"] = float(np.mean([q["x"] for q in trio]))
-    # each incident height belongs to the middle of its three gauges
+            if t1 - t0 < 2 * T - 1e-9:
+                continue
+            msk = (t >= t0) & (t <= t1)
+            B = [harmonic_fit(t[msk], ds["eta"].values[msk, ids.index(q["gauge"])],
+                              omega)[1][0] for q in trio]
+            Ul = float(np.mean([U_at(q["x"]) for q in trio]))
+            split = reflection([q["x"] for q in trio], B, omega, d, Ul, g)
+            r["H_incident"], r["Kr"] = split["H_incident"], split["Kr"]
+            r["x_incident"] = float(np.mean([q["x"] for q in trio]))
+            r["x_trio"] = (trio[0]["x"], trio[2]["x"])
+            break
+    # each incident height belongs to the middle of its three gauges (a trio used twice
+    # counts twice)
     Hinc = np.array([r["H_incident"] for r in rows])
     H1 = np.array([r["H1"] for r in rows])
     ok = np.isfinite(Hinc)
@@ -144,11 +153,12 @@ def along_tank(ds, T, d, U=0.0, H_target=None, g=9.81):
     else:
         still = (0.5 * L0, L0)
     ms = (xuse >= still[0] - 1e-9) & (xuse <= still[1] + 1e-9)
-    if ms.sum() == 0:
-        raise ValueError(f"no gauge in the still-water range {still[0]:.3f}-{still[1]:.3f} m")
-    H_still = float(np.mean(Huse[ms]))
-    srows = [r for r, k in zip(rows, ms) if k]
-    S = paddle_stroke(ds, T, max(r["t0"] for r in srows), min(r["t1"] for r in srows))
+    if ms.sum() == 0:  # a run too short for the still gauges' windows: no factors
+        H_still, S = math.nan, math.nan
+    else:
+        H_still = float(np.mean(Huse[ms]))
+        srows = [r for r, k in zip(rows, ms) if k]
+        S = paddle_stroke(ds, T, max(r["t0"] for r in srows), min(r["t1"] for r in srows))
     Q = theory.piston_transfer(k0, d)
     paddle_H = float(ds.attrs.get("paddle_H", math.nan))
     out = {
@@ -164,7 +174,10 @@ def along_tank(ds, T, d, U=0.0, H_target=None, g=9.81):
     if has_current:
         x_ref = x_open + 0.5 * opening_length(ds)
         mc = (xuse >= x_open + 0.7 - 1e-9) & (xuse <= 4.5)
-        slope, icpt = np.polyfit(xuse[mc], np.log(Huse[mc]), 1)
+        if mc.sum() >= 2:
+            slope, icpt = np.polyfit(xuse[mc], np.log(Huse[mc]), 1)
+        else:
+            slope, icpt = math.nan, math.nan
         H_on = float(math.exp(icpt + slope * x_ref))
         on = [s for s in st if x_open + 0.7 - 1e-9 <= s["x"] <= 4.5]
         U_w = float(np.mean([s["U_weighted"] for s in on])) if on else U
@@ -174,17 +187,30 @@ def along_tank(ds, T, d, U=0.0, H_target=None, g=9.81):
         U_s = float(np.mean([s["U_weighted"] for s in off])) if off else 0.0
         ratio = (theory.wave_action_ratio(omega, d, U_w, g)
                  / theory.wave_action_ratio(omega, d, U_s, g))
+        # the same change over an abrupt step, with its reflection: the non-WKB bound; and
+        # the reflection off the measured current's transition, against the reflection the
+        # still gauges see (past the paddle's near field, short of the opening)
+        step = current_transition(omega, d, U_s, U_w, 0.0, g)
+        sx_ = [s_["x"] for s_ in st]
+        ramp = (transition_over_profile(omega, d, sx_, [s_["U_weighted"] for s_ in st], g)
+                if len(sx_) >= 2 else {"reflection": math.nan})
+        kr = {r["x_trio"]: r["Kr"] for r in rows
+              if "Kr" in r and r["x_trio"][0] >= 0.3 - 1e-9 and r["x_trio"][1] < x_open}
+        kr = list(kr.values())
         out.update({
             "x_ref_m": x_ref, "H_on_m": H_on,
             "growth_onto_current": H_on / H_still - 1.0,
             "growth_theory": ratio - 1.0, "U_still_weighted_m_s": U_s,
+            "growth_theory_abrupt_step": step["H_ratio"] - 1.0,
+            "Kr_before_opening": float(np.mean(kr)) if kr else math.nan,
+            "Kr_theory_transition": ramp["reflection"],
             "growth_theory_nominal_U": theory.wave_action_ratio(omega, d, U, g) - 1.0,
             "U_weighted_m_s": U_w, "U_depth_mean_m_s": U_dm,
             "decay_on_current_per_wavelength": 1.0 - math.exp(slope * L_cur),
         })
     out["gauges"] = [{"gauge": r["gauge"], "x": r["x"], "H1": r["H1"],
                       "H_incident": r["H_incident"], "x_incident": r.get("x_incident", r["x"]),
-                      "U_local": r["U_local"]} for r in rows]
+                      "Kr": r.get("Kr", math.nan), "U_local": r["U_local"]} for r in rows]
     out["stations"] = st
     if H_target is not None:
         out["H_target_m"] = float(H_target)

@@ -2,15 +2,19 @@
 
 A column of wall particles (kind ``paddle``) with its face at x = X_w(t) moves with
 
-    seed:           V_w = (omega/Q) [2 eta - eta_w + D_ev(x_g) X_hp] - Xbar / tau_d
-    no_evanescent:  V_w = (omega/Q) [2 eta - eta_w]                   - Xbar / tau_d
-    shallow_water:  V_w = sqrt(g/d) [2 eta - eta_w]                   - Xbar / tau_d
+    seed:           V_w = (omega/Q) [eta + eta_g - eta_w + D_ev(x_g) X_hp] - Xbar / tau_d
+    no_evanescent:  V_w = (omega/Q) [eta + eta_g - eta_w]                   - Xbar / tau_d
+    shallow_water:  V_w = sqrt(g/d) [eta + eta_g - eta_w]                   - Xbar / tau_d
     off:            V_w = (omega/Q) eta                 (no absorption, no drift control)
 
 eta(t) = (H/2) cos(omega t) r(t) is the target at the paddle, r a half-cosine ramp over
 ``ramp_periods`` periods; eta_w is the elevation measured by a gauge moving with the paddle,
-``gauge_offset_dp`` spacings in front of its face (3 dp: closer, the truncated kernel reads low;
-further, the phase lag re-reflects). Q = 4 sinh^2(kd) / (2kd + sinh 2kd).
+x_g = ``gauge_offset_dp`` spacings in front of its face, and eta_g(t) = (H/2)
+cos(omega t - k x_g) r(t - x_g / c) the target wave where that gauge is, so that the wave's
+travel from the face to the gauge is not read as a reflected wave. The gauge sits by default
+at 2h + dp, where its kernel no longer reaches the paddle's particles: at 3 dp (h = 2.5 dp) it
+read the outgoing wave about 11 % low, and the law answered with a stroke 6-7 % too long
+(docs/notes/paddle-face-gauge.md). Q = 4 sinh^2(kd) / (2kd + sinh 2kd).
 
 Guard against drift (why the slides' law needs it): the D_ev X_w term feeds back a steady
 offset that makes no evanescent wave, so taken literally X_w grows exponentially. Here the
@@ -34,7 +38,8 @@ paddle position is written to probes.nc (``paddle_x_mean``).
   first_order: first-order low-passes, over ``highpass_periods`` T for the D_ev term, over
       ``gauge_mean_periods`` T for the gauge and over tau_d for Xbar (the earlier scheme,
       kept for comparison). A slow ramp X' then gives a high-passed offset X' tau_hp, fed
-      back as the paddle velocity gain D_ev tau_hp X': with tau_hp = 2.5 T that loop gain is 1.03 at
+      back as the paddle velocity gain D_ev tau_hp X': with tau_hp = 2.5 T and the gauge 3 dp from
+      the face that loop gain is 1.03 at
       dp = 0.02 m and 1.39 at dp = 0.01 m (D_ev grows as the gauge nears the face), over 1,
       so the slow motion is unstable and only the restoring term and the stroke limit hold it.
       With the period mean the loop gain is gain D_ev T/2: 0.21 and 0.28.
@@ -62,7 +67,9 @@ SCHEMA = Dict({
     "ramp_periods": Num(2.0, 0.0, 20.0, doc="start-up ramp length in periods"),
     "absorption": Str("seed", choices=("seed", "no_evanescent", "shallow_water", "off"),
                       doc="active absorption law"),
-    "gauge_offset_dp": Num(3.0, 1.0, 10.0, doc="paddle gauge distance from the face, in dp"),
+    "gauge_offset_dp": Num(None, 1.0, 20.0, nullable=True,
+                           doc="paddle gauge distance from the face, in dp; null: 2h/dp + 1, "
+                               "where the gauge's kernel clears the paddle"),
     "evanescent_terms": Num(20, 1, 200, integer=True, doc="terms of the evanescent sum"),
     "slow_filter": Str("period", choices=("period", "period_trend", "first_order"),
                        doc="how the slow part of X_w and eta_w is taken: the running mean "
@@ -194,7 +201,10 @@ class Piston(Part):
                 f"resolution.dp <= {self.H:g} m (H/dp >= 5 for a 5 % height error)")
         self.Q = theory.piston_transfer(self.kw, d)
         self.stroke_limit = c["stroke_limit"] or 0.5 * d
-        self.x_gauge = c["gauge_offset_dp"] * k.dp
+        off = c["gauge_offset_dp"]
+        self.x_gauge = (2 * k.h + k.dp) if off is None else off * k.dp
+        self.k_lag = self.kw * self.x_gauge                  # k x_g: the travel to the gauge
+        self.t_lag = self.k_lag / self.omega                 # x_g / c
         self.D_ev = theory.evanescent_sum(self.omega, d, c["evanescent_terms"], self.x_gauge,
                                           k.g)
         self.gain = math.sqrt(k.g / d) if c["absorption"] == "shallow_water" else self.omega / self.Q
@@ -224,11 +234,20 @@ class Piston(Part):
         x, z = lattice(-nl * k.dp, 0.0, 0.0, self.cfg["tank"]["height"], k.dp)
         return make(x, z, kinds.PADDLE, hydrostatic_density(z, self.d, k))
 
+    def _ramp(self, t):
+        tr = self.c["ramp_periods"] * self.c["T"]
+        if t <= 0.0:
+            return 0.0 if tr > 0 else 1.0
+        return 1.0 if t >= tr or tr == 0 else 0.5 * (1 - math.cos(math.pi * t / tr))
+
     def target(self, t):
-        c = self.c
-        tr = c["ramp_periods"] * c["T"]
-        r = 1.0 if t >= tr or tr == 0 else 0.5 * (1 - math.cos(math.pi * t / tr))
-        return 0.5 * self.H * math.cos(self.omega * t) * r
+        """The target elevation at the face."""
+        return 0.5 * self.H * math.cos(self.omega * t) * self._ramp(t)
+
+    def target_at_gauge(self, t):
+        """The target wave where the paddle's gauge is: the face's, x_g / c later."""
+        return (0.5 * self.H * math.cos(self.omega * t - self.k_lag)
+                * self._ramp(t - self.t_lag))
 
     def measure(self, sim):
         g, k = sim.grid, sim.k
@@ -257,7 +276,7 @@ class Piston(Part):
                 X_slow = self.X_mean = self._X_T.value(t, self.X)
             else:
                 X_slow = self.X_lp_hp
-            V = self.gain * (2 * eta - (self.eta_w - self.eta_w_mean))
+            V = self.gain * (eta + self.target_at_gauge(t) - (self.eta_w - self.eta_w_mean))
             if mode == "seed":
                 V += self.gain * self.D_ev * (self.X - X_slow)
             V -= self.X_mean / self.tau_d

@@ -53,7 +53,8 @@ def main(metrics_json, out_png):
            f"stroke {m['stroke_rel_to_law'] * 100:+.2f} % against the law"]
     if "growth_onto_current" in m:
         txt.append(f"onto the current {m['growth_onto_current'] * 100:+.2f} % "
-                   f"(wave action {m['growth_theory'] * 100:+.2f} %)")
+                   f"(wave action {m['growth_theory'] * 100:+.2f} %, over an abrupt step "
+                   f"{m['growth_theory_abrupt_step'] * 100:+.2f} %)")
         txt.append(f"decay on the current {m['decay_on_current_per_wavelength'] * 100:.2f} % "
                    f"a wavelength")
     else:

@@ -267,6 +267,35 @@ def block_scenes(folder, criteria):
                     rows, ["---", "---", "---:", "---:", "---"])
 
 
+def block_factors(folder, criteria):
+    """H at 3L of each wave run beside its three factors (waves.csv; docs/method.md,
+    height along the tank), so that a pass cannot rest on errors that cancel."""
+    waves = _read(folder, "waves.csv")
+    if waves is None:
+        return "(no wave runs published)"
+
+    def p(r, col, signed=True):
+        v = r.get(col)
+        return "" if v is None or pd.isna(v) else pct(float(v), signed)
+
+    rows = []
+    for _, r in waves.iterrows():
+        cur = not pd.isna(r.get("growth_onto_current"))
+        rows.append((f"`{r['run']}`", p(r, "H_rel_error"), p(r, "stroke_rel_to_law"),
+                     p(r, "H_still_rel_error"),
+                     (f"{p(r, 'growth_onto_current')} ({p(r, 'growth_theory')}; "
+                      f"{p(r, 'growth_theory_abrupt_step')})") if cur else "",
+                     (f"{p(r, 'decay_on_current_per_wavelength', False)} "
+                      f"({p(r, 'decay_still_same_dp', False)})") if cur
+                     else p(r, "decay_per_wavelength", False),
+                     (f"{p(r, 'Kr_before_opening', False)} ({p(r, 'Kr_theory_transition', False)})")
+                     if cur else ""))
+    return md_table(["run", "H at 3L", "stroke / law", "H_still / linear for the stroke",
+                     "onto the current (wave action; abrupt step)",
+                     "decay per L (still water, same dp)", "K_r before the opening (theory)"],
+                    rows, ["---"] + ["---:"] * 6)
+
+
 def _benchmark(folder: Path, run: str):
     p = folder / "benchmarks" / f"simulate_{run}.tsv"
     return pd.read_csv(p, sep="\t").iloc[0] if p.is_file() else None
@@ -292,7 +321,8 @@ def block_performance(folder, criteria):
                      "memory [MB]", "pair pass"], rows)
 
 
-BLOCKS = {"summary": block_summary, "scenes": block_scenes, "performance": block_performance}
+BLOCKS = {"summary": block_summary, "factors": block_factors, "scenes": block_scenes,
+          "performance": block_performance}
 
 
 def render_readme(text: str, folder=TIER, criteria=None) -> str:
@@ -320,7 +350,8 @@ def render_validation_page(folder=TIER, full=FULL, criteria=None) -> str:
                 f"{len(man['runs'])} runs, {man['wall_s_total'] / 60:.0f} min of simulation "
                 f"on 2 cores. Files: [`tier/`](tier/), [`MANIFEST.json`](tier/MANIFEST.json)."
                 + (f" {man['note']}" if man.get("note") else ""), "",
-                block_checks(folder, criteria), "", "### Cost", "",
+                block_checks(folder, criteria), "", "### H at 3L, factor by factor", "",
+                block_factors(folder, criteria), "", "### Cost", "",
                 block_performance(folder, criteria), ""]
         figs = sorted((folder / "figures").glob("*.png"))
         if figs:

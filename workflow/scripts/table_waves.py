@@ -19,6 +19,7 @@ df = df.reindex(columns=[
     "L_rel_error", "Kr", "decay_per_wavelength", "u_crest_nrmse", "u_trough_nrmse",
     "u_mean_nrmse", "mean_level_m", "window_s",
     "H_still_rel_error", "stroke_rel_to_law", "growth_onto_current", "growth_theory",
+    "growth_theory_abrupt_step", "Kr_before_opening", "Kr_theory_transition",
     "U_weighted_m_s", "decay_on_current_per_wavelength", "decay_still_same_dp",
     "particles", "wall_s", "wall_s_per_simulated_s", "particle_steps_per_s"])
 df.to_csv(snakemake.output.csv, index=False)  # noqa: F821
