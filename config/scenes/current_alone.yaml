@@ -11,7 +11,7 @@ physics:
   h_over_dp: 2.5          # more neighbours, less wave decay (docs/method.md, smoothing length)
   cfl: 0.5               # 2.5 times the default step, same metrics at dp <= 0.02 m; 0.2 coarser (docs/notes/step-cost.md)
   delta: 0.1
-  alpha: 0.003            # low artificial viscosity for the waves (docs/method.md, viscosity and walls)
+  alpha: 0.003            # a flatter profile than at 0.001 (docs/method.md, viscosity and walls)
   wall_viscosity: 0.0     # free-slip walls: no boundary layer under the current (docs/method.md, viscosity and walls)
   eps: 0.0                # no XSPH: it compacts long runs (docs/method.md, XSPH)
   packing_tau: 1.0        # packing relaxation, interior (docs/method.md, packing relaxation)
