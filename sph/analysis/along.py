@@ -191,9 +191,8 @@ def along_tank(ds, T, d, U=0.0, H_target=None, g=9.81):
         # the reflection off the measured current's transition, against the reflection the
         # still gauges see (past the paddle's near field, short of the opening)
         step = current_transition(omega, d, U_s, U_w, 0.0, g)
-        sx_ = [s_["x"] for s_ in st]
-        ramp = (transition_over_profile(omega, d, sx_, [s_["U_weighted"] for s_ in st], g)
-                if len(sx_) >= 2 else {"reflection": math.nan})
+        ramp = (transition_over_profile(omega, d, sx, sU, g) if len(st) >= 2
+                else {"reflection": math.nan})
         kr = {r["x_trio"]: r["Kr"] for r in rows
               if "Kr" in r and r["x_trio"][0] >= 0.3 - 1e-9 and r["x_trio"][1] < x_open}
         kr = list(kr.values())

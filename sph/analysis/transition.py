@@ -39,13 +39,13 @@ def _solve(omega, d, slices, U1, U2, g):
     """Transmission and reflection across ``slices``, (width, U) pairs from U1 to U2."""
     # start on U2 with the transmitted wave alone (phi = 1), then step back to U1 across the
     # uniform slices, phi and q = P phi' - i omega U phi continuous between them
-    _, s2, _ = _local(omega, d, U2, g)
+    s2 = omega - theory.wavenumber(omega, d, U2, g) * U2
     y = _modes(omega, d, U2, g)[0][:, 0].copy()
     for w, U in reversed(slices):
         V, k = _modes(omega, d, U, g)
         y = V @ (np.exp(-1j * k * w) * np.linalg.solve(V, y))
-    _, s1, _ = _local(omega, d, U1, g)
     V, k = _modes(omega, d, U1, g)
+    s1 = omega - k[0] * U1
     a, b = np.linalg.solve(V, y)  # the incident and the reflected wave on U1
     sm = omega - k[1] * U1        # the reflected wave's intrinsic frequency
     wkb = theory.wave_action_ratio(omega, d, U2, g) / theory.wave_action_ratio(omega, d, U1, g)
