@@ -1,5 +1,6 @@
 """Convergence table (observed order, GCI; Celik et al. 2008) and error against dp."""
 import json
+import math
 import sys
 
 import matplotlib
@@ -13,18 +14,30 @@ from sph.analysis.convergence import observed_order  # noqa: E402
 
 METRICS = [("H_gauge_m", "wave height at 3L [m]"), ("L_phases_m", "wavelength from phases [m]"),
            ("Kr", "reflection coefficient"), ("u_crest_nrmse", "crest-velocity NRMSE"),
-           ("u_trough_nrmse", "trough-velocity NRMSE")]
+           ("u_trough_nrmse", "trough-velocity NRMSE"),
+           # the factors of H at 3L (sph/analysis/along.py), each converging on its own
+           ("stroke_rel_to_law", "driven stroke over the paddle law's, - 1"),
+           ("H_still_rel_error", "still-water height over linear for the driven stroke, - 1"),
+           ("growth_shortfall", "change onto the current minus wave action's"),
+           ("decay_per_wavelength", "decay per wavelength over the fitted reach"),
+           ("decay_on_current_per_wavelength", "decay per wavelength on the current")]
 ERRORS = [("H_rel_error", "|H/H_target − 1|"), ("L_rel_error", "|L/L_Fenton − 1|"),
           ("u_crest_nrmse", "crest u NRMSE vs Fenton"), ("u_trough_nrmse", "trough u NRMSE")]
 series = snakemake.params.series  # noqa: F821
 m = {json.load(open(f))["run"]: json.load(open(f)) for f in snakemake.input.metrics}  # noqa: F821
+for x in m.values():
+    g, t = x.get("growth_onto_current"), x.get("growth_theory")
+    x["growth_shortfall"] = g - t if g is not None and t is not None else None
 rows = []
 fig, axs = plt.subplots(1, len(series), figsize=(5.5 * len(series), 4.2), squeeze=False)
 for ax, (name, runs) in zip(axs[0], series.items()):
     ms = [m[r] for r in runs]
     h = [x["dp_m"] for x in ms]
     for key, label in METRICS:
-        r = observed_order(h, [x[key] for x in ms])
+        vals = [x.get(key) for x in ms]
+        if any(v is None or not math.isfinite(v) for v in vals):
+            continue  # a factor the series does not have (no current: no growth)
+        r = observed_order(h, vals)
         rows.append({"series": name, "metric": key, "description": label, **r})
     for key, label in ERRORS:
         pts = sorted((x["dp_m"], abs(x[key])) for x in ms)
