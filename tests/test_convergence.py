@@ -24,3 +24,18 @@ def test_oscillatory_and_diverging_series_are_flagged():
     assert observed_order([0.02, 0.01, 0.005], [1.0, 1.1, 1.05])["kind"] == "oscillatory"
     assert observed_order([0.02, 0.01, 0.005], [1.0, 1.01, 1.05])["kind"] == "diverging"
     assert math.isnan(observed_order([0.02, 0.01, 0.005], [1.0, 1.0, 1.1])["p"])
+
+
+def test_a_converging_series_with_the_larger_ratio_fine_is_not_flagged_diverging():
+    """dp = 0.02, 0.015, 0.0075 m (r21 = 2, r32 = 4/3): a first-order error changes more
+    between the two finer runs than between the two coarser ones, and still converges;
+    a change past ln r21 / ln r32 times the coarser one has no positive order."""
+    h = [0.02, 0.015, 0.0075]
+    r = observed_order(h, [0.01 + 0.5 * x for x in h])
+    assert r["kind"] == "monotone"
+    assert r["p"] == pytest.approx(1.0, rel=1e-6)
+    assert r["phi_ext"] == pytest.approx(0.01, rel=1e-9)
+    bound = math.log(2.0) / math.log(4.0 / 3.0)
+    e32 = 0.001
+    assert observed_order(h, [1.0, 1.0 + e32, 1.0 + e32 * (1 + 1.05 * bound)])["kind"] == "diverging"
+    assert observed_order(h, [1.0, 1.0 + e32, 1.0 + e32 * (1 + 0.95 * bound)])["kind"] == "monotone"

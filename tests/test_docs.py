@@ -127,3 +127,26 @@ def test_the_manifest_check_fails_after_an_engine_edit(tmp_path):
     kernel.write_text(kernel.read_text().replace("return 0.0", "return 1e-30", 1))
     msg = _engine_mismatch(man, root=sph)
     assert msg is not None and REPUBLISH in msg
+
+
+def test_the_convergence_block_shows_each_factor_and_its_order(tmp_path):
+    """The validation page's convergence table is written from convergence.csv: a series
+    with a known first-order error shows its values at the three spacings, order 1 and the
+    exact value extrapolated; a factor the series lacks (no current: no growth) is left out."""
+    import pandas as pd
+
+    sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+    import publish
+    from sph.analysis.convergence import observed_order
+
+    h = [0.02, 0.015, 0.0075]
+    rows = [{"series": "wave_alone", "metric": "decay_per_wavelength",
+             **observed_order(h, [0.01 + 0.5 * x for x in h])}]
+    (tmp_path / "tables").mkdir()
+    pd.DataFrame(rows).to_csv(tmp_path / "tables" / "convergence.csv", index=False)
+    block = publish.block_convergence(tmp_path)
+    line = next(ln for ln in block.splitlines() if "decay per L" in ln)
+    cells = [c.strip() for c in line.strip("|").split("|")]
+    assert cells[2:8] == ["2", "1.75", "1.375", "1.00", "1", "monotone"]
+    assert "onto the current" not in block
+    assert "dp 0.02 m" in block and "dp 0.0075 m" in block

@@ -7,8 +7,9 @@ h1 < h2 < h3 are the spacings (fine to coarse), phi1, phi2, phi3 the metric ther
     p = |ln|eps32/eps21| + q(p)| / ln r21,   q(p) = ln((r21^p - s) / (r32^p - s))   (fixed point)
     phi_ext = (r21^p phi1 - phi2) / (r21^p - 1)
     GCI_fine = 1.25 |(phi1 - phi2)/phi1| / (r21^p - 1)
-Oscillatory convergence (s < 0) is flagged; so is a series that does not converge
-(|eps32| < |eps21| is not required by the formula, but p < 0 means divergence).
+Oscillatory convergence (s < 0) is flagged; so is a series that does not converge: one
+whose |eps21 / eps32| is at least ln r21 / ln r32, the ratio of an order p -> 0 (1 when the
+two ratios are equal).
 """
 from __future__ import annotations
 
@@ -45,7 +46,11 @@ def observed_order(h, phi, iterations=200, tol=1e-12):
             p = p_new
             break
         p = p_new
-    diverging = abs(e21) > abs(e32)  # the change grows as the spacing shrinks
+    # phi = phi0 + C h^p gives |e21/e32| = (r21^p - 1) / (r21^p (r32^p - 1)), which falls
+    # from ln r21 / ln r32 (p -> 0) to 0: a ratio at or above that bound has no order p > 0.
+    # With equal ratios the bound is 1 (the change grows as the spacing shrinks); with
+    # r21 = 2, r32 = 4/3 a first-order series has |e21/e32| = 1.5, and converges.
+    diverging = abs(e21 / e32) >= math.log(r21) / math.log(r32)
     rp = r21 ** p
     phi_ext = (rp * f1 - f2) / (rp - 1.0) if rp != 1.0 else math.nan
     e_a21 = abs(e21 / f1) if f1 else math.nan

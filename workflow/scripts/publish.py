@@ -33,6 +33,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[2]
 TIER = ROOT / "docs" / "validation" / "tier"
 FULL = ROOT / "docs" / "validation" / "full"
+CONVERGENCE = ROOT / "docs" / "validation" / "convergence"
 CRITERIA = ROOT / "config" / "criteria.yaml"
 VALIDATION_PAGE = ROOT / "docs" / "validation" / "README.md"
 README = ROOT / "README.md"
@@ -337,7 +338,39 @@ def render_readme(text: str, folder=TIER, criteria=None) -> str:
     return text
 
 
-def render_validation_page(folder=TIER, full=FULL, criteria=None) -> str:
+# the convergence table's metrics the validation page shows, with how to write them: the
+# height in mm, relative quantities in %, the rest as they are
+CONVERGENCE_ROWS = [("H_gauge_m", "H at 3L [mm]", 1e3), ("L_phases_m", "L [m]", 1.0),
+                    ("u_crest_nrmse", "u crest NRMSE [%]", 100.0),
+                    ("stroke_rel_to_law", "stroke / law − 1 [%]", 100.0),
+                    ("H_still_rel_error", "H_still / linear − 1 [%]", 100.0),
+                    ("growth_shortfall", "onto the current − wave action [points]", 100.0),
+                    ("decay_per_wavelength", "decay per L [%]", 100.0)]
+
+
+def block_convergence(folder):
+    """Each series' factors at its three dp, the observed order and the extrapolated value."""
+    df = _read(folder, "convergence.csv")
+    if df is None:
+        return ""
+    rows = []
+    for series, g in df.groupby("series", sort=False):
+        for key, label, scale in CONVERGENCE_ROWS:
+            r = g[g["metric"] == key]
+            if r.empty:
+                continue
+            r = r.iloc[0]
+            f = lambda v: "" if pd.isna(v) else f"{scale * v:.4g}"  # noqa: E731
+            rows.append([f"`{series}`", label, f(r["phi_coarse"]), f(r["phi_medium"]),
+                         f(r["phi_fine"]), "" if pd.isna(r["p"]) else f"{r['p']:.2f}",
+                         f(r["phi_ext"]), r["kind"]])
+    dps = df.iloc[0]
+    head = ["series", "metric", f"dp {dps['h_coarse']:g} m", f"dp {dps['h_medium']:g} m",
+            f"dp {dps['h_fine']:g} m", "observed order", "extrapolated", "how"]
+    return md_table(head, rows, ["---", "---"] + ["---:"] * 5 + ["---"])
+
+
+def render_validation_page(folder=TIER, full=FULL, criteria=None, conv=CONVERGENCE) -> str:
     criteria = criteria or yaml.safe_load(CRITERIA.read_text())
     man = _manifest(folder)
     out = ["# Validation results", "",
@@ -362,6 +395,18 @@ def render_validation_page(folder=TIER, full=FULL, criteria=None) -> str:
                 "raschii, plus U on a current); the dam-break reference is the digitised "
                 "measurement of Koshizuka and Oka (1996). No Umeyama measurement is available, "
                 "and none is shown.", ""]
+    cman = _manifest(conv)
+    if cman:
+        out += ["## Resolution convergence", "",
+                f"`{cman['config']}`: waves alone and on both currents at three spacings "
+                f"(dp = 0.01 m is the tier's). Engine `{cman['engine']}`"
+                + (" (not the tier's)" if man and cman["engine"] != man["engine"] else "")
+                + f", {len(cman['runs'])} runs, {cman['wall_s_total'] / 60:.0f} min of "
+                f"simulation. Observed order and extrapolated value after Celik et al. (2008); "
+                f"[`convergence.md`](convergence/tables/convergence.md) has every metric and "
+                f"the GCI, [`waves.csv`](convergence/tables/waves.csv) every run."
+                + (f" {cman['note']}" if cman.get("note") else ""), "",
+                block_convergence(conv), ""]
     fman = _manifest(full)
     if fman or (full / "tables").is_dir():
         eng = fman["engine"] if fman else "unknown"
