@@ -353,6 +353,9 @@ def block_convergence(folder):
     df = _read(folder, "convergence.csv")
     if df is None:
         return ""
+    def f(v, scale):
+        return "" if pd.isna(v) else f"{scale * v:.4g}"
+
     rows = []
     for series, g in df.groupby("series", sort=False):
         for key, label, scale in CONVERGENCE_ROWS:
@@ -360,13 +363,18 @@ def block_convergence(folder):
             if r.empty:
                 continue
             r = r.iloc[0]
-            f = lambda v: "" if pd.isna(v) else f"{scale * v:.4g}"  # noqa: E731
-            rows.append([f"`{series}`", label, f(r["phi_coarse"]), f(r["phi_medium"]),
-                         f(r["phi_fine"]), "" if pd.isna(r["p"]) else f"{r['p']:.2f}",
-                         f(r["phi_ext"]), r["kind"]])
-    dps = df.iloc[0]
-    head = ["series", "metric", f"dp {dps['h_coarse']:g} m", f"dp {dps['h_medium']:g} m",
-            f"dp {dps['h_fine']:g} m", "observed order", "extrapolated", "how"]
+            rows.append([f"`{series}`", label, f(r["phi_coarse"], scale),
+                         f(r["phi_medium"], scale), f(r["phi_fine"], scale),
+                         "" if pd.isna(r["p"]) else f"{r['p']:.2f}", f(r["phi_ext"], scale),
+                         r["kind"]])
+    # one header for all series when they share their spacings, else coarse / medium / fine
+    spacings = df[["h_coarse", "h_medium", "h_fine"]].drop_duplicates()
+    if len(spacings) == 1:
+        dps = spacings.iloc[0]
+        cols = [f"dp {dps['h_coarse']:g} m", f"dp {dps['h_medium']:g} m", f"dp {dps['h_fine']:g} m"]
+    else:
+        cols = ["coarse", "medium", "fine"]
+    head = ["series", "metric", *cols, "observed order", "extrapolated", "how"]
     return md_table(head, rows, ["---", "---"] + ["---:"] * 5 + ["---"])
 
 
