@@ -209,8 +209,8 @@ scenes:
   hard_coarsest: {scene: config/scenes/hard/coarsest.yaml, analysis: stability}
   hard_cfl_max: {scene: config/scenes/hard/cfl_max.yaml, analysis: stability}
 convergence:
-  wave_alone: [wave_alone_dp015, wave_alone, wave_alone_dp0075]
-  wave_following_current: [wave_following_current_dp015, wave_following_current, wave_following_current_dp0075]
-  wave_opposing_current: [wave_opposing_current_dp015, wave_opposing_current, wave_opposing_current_dp0075]
+  wave_alone: [wave_alone_dp002, wave_alone_dp015, wave_alone, wave_alone_dp0075]
+  wave_following_current: [wave_following_current_dp002, wave_following_current_dp015, wave_following_current, wave_following_current_dp0075]
+  wave_opposing_current: [wave_opposing_current_dp002, wave_opposing_current_dp015, wave_opposing_current, wave_opposing_current_dp0075]
 effective_region: {H_tol: 0.1}
 publish: docs/validation/full

@@ -8,7 +8,7 @@ import pytest
 import xarray as xr
 
 from sph import theory
-from sph.analysis.along import along_tank, cosh_weighted_mean
+from sph.analysis.along import along_tank, cosh_weighted_mean, less_still_decay
 from sph.analysis.transition import current_transition, transition_over_profile
 
 T, D, W_ = 1.0, 0.30, 2 * math.pi
@@ -17,9 +17,11 @@ CUR = {"D": 0.3, "theta_deg": 45.0}
 OPEN_LEN = round(0.3 / math.sin(math.radians(45.0)) / DP) * DP
 
 
-def synthetic_run(U, H0, growth, decay_per_L, stroke, paddle_H, shear=0.0, kr_still=0.0):
-    """Gauges and station probes of a run whose waves have height H0 in still water, H0 (1 +
-    growth) at the middle of the opening and decay_per_L a wavelength on a current U beyond."""
+def synthetic_run(U, H0, growth, decay_per_L, stroke, paddle_H, shear=0.0, kr_still=0.0,
+                  still_decay_per_L=0.0):
+    """Gauges and station probes of a run whose waves have height H0 in still water (times
+    (1 - still_decay_per_L) a wavelength from x = 0), that still height times (1 + growth) at
+    the middle of the opening and decay_per_L a wavelength on a current U beyond."""
     t = np.arange(0.0, 30.0, 0.025)
     k0 = theory.wavenumber(W_, D, 0.0)
     k = theory.wavenumber(W_, D, U)
@@ -31,9 +33,10 @@ def synthetic_run(U, H0, growth, decay_per_L, stroke, paddle_H, shear=0.0, kr_st
     eta = np.zeros((t.size, xs.size))
     for i, x in enumerate(xs):
         if x < X_OPEN:
-            h, kk = H0, k0
+            h, kk = H0 * (1 - still_decay_per_L) ** (x * k0 / (2 * math.pi)), k0
         elif x > X_OPEN + OPEN_LEN:
-            h = H0 * (1 + growth) * (1 - decay_per_L) ** ((x - x_ref) / L)
+            h = (H0 * (1 - still_decay_per_L) ** (x_ref * k0 / (2 * math.pi)) * (1 + growth)
+                 * (1 - decay_per_L) ** ((x - x_ref) / L))
             kk = k
         else:  # over the opening: no gauge's height is used there
             h, kk = H0 * (1 + 0.5 * growth), 0.5 * (k0 + k)
@@ -81,6 +84,22 @@ def test_along_tank_recovers_each_factor(U):
     # an abrupt step sends a few per cent of the height back and passes a little less
     gap = r["growth_theory"] - r["growth_theory_abrupt_step"]
     assert 2e-4 < gap < 3e-3
+
+
+@pytest.mark.parametrize("U", [0.08, -0.08])
+def test_growth_less_still_decay_takes_out_the_decay_before_the_opening(U):
+    k0 = theory.wavenumber(W_, D, 0.0)
+    H0 = 0.02 * theory.piston_transfer(k0, D)
+    ds = 0.03                                   # 3 % a wavelength in still water
+    r = along_tank(synthetic_run(U, H0, 0.07, 0.01, 0.02, H0, still_decay_per_L=ds), T, D, U)
+    # the still gauges' mean (0.4-0.7 m) to the middle of the opening (1.01 m), in L0
+    gap = r["still_to_opening_L"]
+    assert gap == pytest.approx((X_OPEN + 0.5 * OPEN_LEN - r["x_still_mean_m"]) * k0
+                                / (2 * math.pi), rel=1e-12)
+    assert 0.25 < gap < 0.45
+    # the raw ratio carries that decay (about 1 %); divided out, the growth is the one made
+    assert r["growth_onto_current"] < 0.07 - 5e-3
+    assert less_still_decay(r["growth_onto_current"], ds, gap) == pytest.approx(0.07, abs=1e-3)
 
 
 def test_along_tank_reads_the_reflection_off_the_opening():

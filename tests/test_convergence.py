@@ -3,7 +3,7 @@ import math
 
 import pytest
 
-from sph.analysis.convergence import observed_order
+from sph.analysis.convergence import consecutive_orders, observed_order
 
 
 @pytest.mark.parametrize("order", [1.0, 2.0, 1.5])
@@ -39,3 +39,21 @@ def test_a_converging_series_with_the_larger_ratio_fine_is_not_flagged_diverging
     e32 = 0.001
     assert observed_order(h, [1.0, 1.0 + e32, 1.0 + e32 * (1 + 1.05 * bound)])["kind"] == "diverging"
     assert observed_order(h, [1.0, 1.0 + e32, 1.0 + e32 * (1 + 0.95 * bound)])["kind"] == "monotone"
+
+
+def test_consecutive_orders_put_the_finest_three_first():
+    """A second-order series with a fourth-order term that only the coarse levels feel:
+    the finest three read p close to 2 and extrapolate to the limit; the coarsest three
+    read another order and miss it."""
+    h = [0.02, 0.015, 0.01, 0.0075]
+    phi = [1.0 + 2.0 * x ** 2 + 2.0e3 * x ** 4 for x in h]
+    rows = consecutive_orders(h, phi)
+    assert [r["h_fine"] for r in rows] == [0.0075, 0.01]
+    assert abs(rows[0]["p"] - 2.0) < abs(rows[1]["p"] - 2.0)
+    assert abs(rows[0]["phi_ext"] - 1.0) < 0.5 * abs(rows[1]["phi_ext"] - 1.0)
+    exact = consecutive_orders(h, [1.0 + 2.0 * x ** 2 for x in h])
+    for r in exact:
+        assert r["p"] == pytest.approx(2.0, rel=1e-6)
+        assert r["phi_ext"] == pytest.approx(1.0, rel=1e-9)
+    with pytest.raises(ValueError, match="three or more"):
+        consecutive_orders(h[:2], phi[:2])

@@ -14,8 +14,10 @@ A wave run's height at x = 3L is the product of three factors, each measured her
    current measured at the stations on the current, over that at the stations upstream of
    the opening (the flow into the opening reaches a little upstream): the cosh 2kz-weighted
    mean of the time-mean velocity profile, the current a linear wave feels to first order in
-   its shear. The still-water decay over the 0.3-0.6 m between the still gauges and the opening
-   is not removed (about 0.4 % at 1.6 % a wavelength).
+   its shear. The still-water decay over the 0.4-0.5 m between the still gauges and the
+   middle of the opening (about a third of a wavelength) is in that ratio;
+   ``still_to_opening_L`` is that distance in still-water wavelengths, and the waves table
+   divides it out with the still-water decay of the same dp (``growth_less_still_decay``).
 3. **The decay on the current**: 1 - exp(slope L) of that fit, against the decay in still
    water at the same resolution (the wave-alone run's fit over 0.9-4.5 m).
 
@@ -154,15 +156,17 @@ def along_tank(ds, T, d, U=0.0, H_target=None, g=9.81):
         still = (0.5 * L0, L0)
     ms = (xuse >= still[0] - 1e-9) & (xuse <= still[1] + 1e-9)
     if ms.sum() == 0:  # a run too short for the still gauges' windows: no factors
-        H_still, S = math.nan, math.nan
+        H_still, S, x_still = math.nan, math.nan, math.nan
     else:
         H_still = float(np.mean(Huse[ms]))
+        x_still = float(np.mean(xuse[ms]))
         srows = [r for r, k in zip(rows, ms) if k]
         S = paddle_stroke(ds, T, max(r["t0"] for r in srows), min(r["t1"] for r in srows))
     Q = theory.piston_transfer(k0, d)
     paddle_H = float(ds.attrs.get("paddle_H", math.nan))
     out = {
-        "x_still_m": list(still), "H_still_m": H_still, "stroke_m": S,
+        "x_still_m": list(still), "x_still_mean_m": x_still, "H_still_m": H_still,
+        "stroke_m": S,
         "H_linear_for_stroke_m": S * Q,
         "H_still_rel_error": H_still / (S * Q) - 1.0,
         "stroke_rel_to_law": S * Q / paddle_H - 1.0 if math.isfinite(paddle_H) else math.nan,
@@ -199,6 +203,7 @@ def along_tank(ds, T, d, U=0.0, H_target=None, g=9.81):
         out.update({
             "x_ref_m": x_ref, "H_on_m": H_on,
             "growth_onto_current": H_on / H_still - 1.0,
+            "still_to_opening_L": (x_ref - x_still) / L0,
             "growth_theory": ratio - 1.0, "U_still_weighted_m_s": U_s,
             "growth_theory_abrupt_step": step["H_ratio"] - 1.0,
             "Kr_before_opening": float(np.mean(kr)) if kr else math.nan,
@@ -214,6 +219,13 @@ def along_tank(ds, T, d, U=0.0, H_target=None, g=9.81):
     if H_target is not None:
         out["H_target_m"] = float(H_target)
     return out
+
+
+def less_still_decay(growth, decay_still_per_L, still_to_opening_L):
+    """The change onto the current with the still-water decay between the still gauges and
+    the middle of the opening divided out: the still height carried to the opening at the
+    still-water decay per wavelength of the same dp. Scalars or arrays alike."""
+    return (1.0 + growth) / (1.0 - decay_still_per_L) ** still_to_opening_L - 1.0
 
 
 def theory_curve(x, stations, H_still, U_still, omega, d, g=9.81):

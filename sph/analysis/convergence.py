@@ -57,3 +57,13 @@ def observed_order(h, phi, iterations=200, tol=1e-12):
     gci = 1.25 * e_a21 / (rp - 1.0) if rp != 1.0 else math.nan
     kind = "diverging" if diverging else ("monotone" if s > 0 else "oscillatory")
     return {**out, "p": p, "phi_ext": phi_ext, "gci_fine": gci, "e_a21": e_a21, "kind": kind}
+
+
+def consecutive_orders(h, phi):
+    """``observed_order`` over each three consecutive spacings of a series of three or more,
+    finest first: the first is the Celik et al. estimate (the three finest), the rest show
+    whether the coarser levels were already in the asymptotic range."""
+    pts = sorted(zip(h, phi))
+    if len(pts) < 3:
+        raise ValueError(f"a convergence series needs three or more spacings, got {len(pts)}")
+    return [observed_order(*zip(*pts[i:i + 3])) for i in range(len(pts) - 2)]

@@ -10,7 +10,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
-from sph.analysis.convergence import observed_order  # noqa: E402
+from sph.analysis.along import less_still_decay  # noqa: E402
+from sph.analysis.convergence import consecutive_orders  # noqa: E402
 
 METRICS = [("H_gauge_m", "wave height at 3L [m]"), ("L_phases_m", "wavelength from phases [m]"),
            ("Kr", "reflection coefficient"), ("u_crest_nrmse", "crest-velocity NRMSE"),
@@ -19,15 +20,24 @@ METRICS = [("H_gauge_m", "wave height at 3L [m]"), ("L_phases_m", "wavelength fr
            ("stroke_rel_to_law", "driven stroke over the paddle law's, - 1"),
            ("H_still_rel_error", "still-water height over linear for the driven stroke, - 1"),
            ("growth_shortfall", "change onto the current minus wave action's"),
+           ("growth_shortfall_less_still_decay",
+            "the same, the still-water decay to the opening divided out"),
            ("decay_per_wavelength", "decay per wavelength over the fitted reach"),
            ("decay_on_current_per_wavelength", "decay per wavelength on the current")]
 ERRORS = [("H_rel_error", "|H/H_target − 1|"), ("L_rel_error", "|L/L_Fenton − 1|"),
           ("u_crest_nrmse", "crest u NRMSE vs Fenton"), ("u_trough_nrmse", "trough u NRMSE")]
 series = snakemake.params.series  # noqa: F821
 m = {json.load(open(f))["run"]: json.load(open(f)) for f in snakemake.input.metrics}  # noqa: F821
+# the still-water decay at each dp: the runs without a current (docs/method.md, height
+# along the tank)
+still = {x["dp_m"]: x["decay_per_wavelength"] for x in m.values()
+         if x.get("U_m_s", 0.0) == 0.0 and "decay_per_wavelength" in x}
 for x in m.values():
     g, t = x.get("growth_onto_current"), x.get("growth_theory")
     x["growth_shortfall"] = g - t if g is not None and t is not None else None
+    gap, ds = x.get("still_to_opening_L"), still.get(x["dp_m"])
+    x["growth_shortfall_less_still_decay"] = (
+        less_still_decay(g, ds, gap) - t if None not in (g, t, gap, ds) else None)
 rows = []
 fig, axs = plt.subplots(1, len(series), figsize=(5.5 * len(series), 4.2), squeeze=False)
 for ax, (name, runs) in zip(axs[0], series.items()):
@@ -37,8 +47,9 @@ for ax, (name, runs) in zip(axs[0], series.items()):
         vals = [x.get(key) for x in ms]
         if any(v is None or not math.isfinite(v) for v in vals):
             continue  # a factor the series does not have (no current: no growth)
-        r = observed_order(h, vals)
-        rows.append({"series": name, "metric": key, "description": label, **r})
+        # the three finest first (the estimate), then each coarser three
+        for r in consecutive_orders(h, vals):
+            rows.append({"series": name, "metric": key, "description": label, **r})
     for key, label in ERRORS:
         pts = sorted((x["dp_m"], abs(x[key])) for x in ms)
         ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=label)
