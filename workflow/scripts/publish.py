@@ -19,6 +19,7 @@ import argparse
 import hashlib
 import json
 import math
+import os
 import platform
 import re
 import shutil
@@ -98,7 +99,8 @@ def copy(results: Path, dest: Path, config: Path, note: str = "") -> dict:
         "config": _relative(config), "config_sha256": _sha(Path(config)),
         "published_utc": datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
         "machine": {"system": platform.system(), "machine": platform.machine(),
-                    "processor": platform.processor(), "python": platform.python_version()},
+                    "processor": platform.processor(), "cpu": _cpu_model(),
+                    "cpus": os.cpu_count(), "python": platform.python_version()},
         "packages": {p: _version(p) for p in PACKAGES},
         "wall_s_total": round(sum(r["wall_s"] or 0.0 for r in runs.values()), 1),
         # what Snakemake measured around each simulation (start-up and output included)
@@ -284,17 +286,32 @@ def block_factors(folder, criteria):
         cur = not pd.isna(r.get("growth_onto_current"))
         rows.append((f"`{r['run']}`", p(r, "H_rel_error"), p(r, "stroke_rel_to_law"),
                      p(r, "H_still_rel_error"),
-                     (f"{p(r, 'growth_onto_current')} ({p(r, 'growth_theory')}; "
-                      f"{p(r, 'growth_theory_abrupt_step')})") if cur else "",
+                     p(r, "growth_onto_current") if cur else "",
+                     p(r, "growth_less_still_decay") if cur else "",
+                     (f"{p(r, 'growth_theory')} ({p(r, 'growth_theory_abrupt_step')})")
+                     if cur else "",
                      (f"{p(r, 'decay_on_current_per_wavelength', False)} "
                       f"({p(r, 'decay_still_same_dp', False)})") if cur
                      else p(r, "decay_per_wavelength", False),
                      (f"{p(r, 'Kr_before_opening', False)} ({p(r, 'Kr_theory_transition', False)})")
                      if cur else ""))
     return md_table(["run", "H at 3L", "stroke / law", "H_still / linear for the stroke",
-                     "onto the current (wave action; abrupt step)",
+                     "onto the current", "less still decay",
+                     "wave action (abrupt step)",
                      "decay per L (still water, same dp)", "K_r before the opening (theory)"],
-                    rows, ["---"] + ["---:"] * 6)
+                    rows, ["---"] + ["---:"] * 8)
+
+
+def _cpu_model() -> str:
+    """The CPU's model name (Linux), or the platform's processor string: runs on another
+    CPU model differ by the rounding of its vector code (docs/notes/wave-current-factors.md)."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor()
 
 
 def _benchmark(folder: Path, run: str):
