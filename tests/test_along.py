@@ -102,6 +102,22 @@ def test_growth_less_still_decay_takes_out_the_decay_before_the_opening(U):
     assert less_still_decay(r["growth_onto_current"], ds, gap) == pytest.approx(0.07, abs=1e-3)
 
 
+@pytest.mark.parametrize("U", [0.08, -0.08])
+def test_action_flux_is_flat_when_the_change_is_wave_action(U):
+    """Heights that change as wave action says and do not decay keep their action flux past
+    the opening; a change 3 points short of it loses about twice that in flux (H^2)."""
+    k0 = theory.wavenumber(W_, D, 0.0)
+    H0 = 0.02 * theory.piston_transfer(k0, D)
+    wa = theory.wave_action_ratio(W_, D, U) - 1.0
+    for growth, expect in ((wa, 0.0), (wa - 0.03, ((1 + wa - 0.03) / (1 + wa)) ** 2 - 1)):
+        r = along_tank(synthetic_run(U, H0, growth, 0.0, 0.02, H0), T, D, U)
+        # still water short of the stations' ramp (0.6-1.5 m), and the current past it
+        still = [q["action_flux_rel"] for q in r["gauges"] if q["x_incident"] <= 0.5]
+        on = [q["action_flux_rel"] for q in r["gauges"] if q["x_incident"] >= 1.75]
+        assert len(on) >= 8 and len(still) >= 3
+        assert np.mean(on) / np.mean(still) - 1.0 == pytest.approx(expect, abs=1e-3)
+
+
 def test_along_tank_reads_the_reflection_off_the_opening():
     k0 = theory.wavenumber(W_, D, 0.0)
     H0 = 0.02 * theory.piston_transfer(k0, D)
