@@ -213,11 +213,12 @@ def along_tank(ds, T, d, U=0.0, H_target=None, g=9.81):
             "U_weighted_m_s": U_w, "U_depth_mean_m_s": U_dm,
             "decay_on_current_per_wavelength": 1.0 - math.exp(slope * L_cur),
         })
-    # the wave action flux H^2 (c_g + U) / sigma of each incident height at its local
+    # the wave action flux H^2 (c_g + U) / sigma of each incident height at its trio's
     # current, over its mean at the still gauges: flat where the waves keep their action,
-    # falling at the decay, and a step where the transition takes action away
-    flux = np.array([action_flux(h, omega, d, r.get("U_incident", r["U_local"]), g)
-                     for h, r in zip(Huse, rows)])
+    # falling at the decay, and a step where the transition takes action away. Wave action
+    # keeps H / wave_action_ratio(U) fixed, so the flux goes as its square.
+    flux = np.array([(h / theory.wave_action_ratio(omega, d, r.get("U_incident", r["U_local"]),
+                                                   g)) ** 2 for h, r in zip(Huse, rows)])
     flux_still = float(np.mean(flux[ms])) if ms.sum() else math.nan
     out["gauges"] = [{"gauge": r["gauge"], "x": r["x"], "H1": r["H1"],
                       "H_incident": r["H_incident"], "x_incident": r.get("x_incident", r["x"]),
@@ -228,14 +229,6 @@ def along_tank(ds, T, d, U=0.0, H_target=None, g=9.81):
     if H_target is not None:
         out["H_target_m"] = float(H_target)
     return out
-
-
-def action_flux(H, omega, d, U, g=9.81):
-    """The wave action flux of linear waves of height H on a uniform current U, up to the
-    constant rho g / 8: H^2 (c_g + U) / sigma, sigma = omega - k U [m^3]."""
-    k = theory.wavenumber(omega, d, U, g)
-    sigma = omega - k * U
-    return H * H * (theory.group_velocity_relative(k, d, g) + U) / sigma
 
 
 def less_still_decay(growth, decay_still_per_L, still_to_opening_L):
