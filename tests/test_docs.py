@@ -150,3 +150,31 @@ def test_the_convergence_block_shows_each_factor_and_its_order(tmp_path):
     assert cells[2:8] == ["2", "1.75", "1.375", "1.00", "1", "monotone"]
     assert "onto the current" not in block
     assert "dp 0.02 m" in block and "dp 0.0075 m" in block
+
+
+def test_the_readme_names_each_publications_engine(tmp_path):
+    """The README's line on the convergence study and the full reproduction names the engine,
+    run count and cost of each from its MANIFEST.json, and says when it is not the tier's."""
+    import json
+
+    sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+    import publish
+
+    def manifest(name, engine, walls):
+        d = tmp_path / name
+        d.mkdir()
+        runs = {f"r{i}": {"engine": engine, "wall_s": w} for i, w in enumerate(walls)}
+        (d / "MANIFEST.json").write_text(json.dumps(
+            {"engine": engine, "config": f"config/{name}.yaml", "runs": runs,
+             "wall_s_total": sum(walls)}))
+        return d
+
+    tier = manifest("tier", "aaaa", [60.0])
+    conv = manifest("conv", "aaaa", [1800.0, 1200.0])
+    full = manifest("full", "bbbb", [3600.0] * 3)
+    block = publish.block_others(tier, {}, conv=conv, full=full)
+    conv_part, full_part = block.split(" and the full reproduction")
+    assert "`aaaa`, 2 runs, 50 min)" in conv_part and "not the tier's" not in conv_part
+    assert "`bbbb`, not the tier's, 3 runs, 3.0 h)" in full_part
+    missing = publish.block_others(tier, {}, conv=conv, full=tmp_path / "none")
+    assert "the full reproduction (not published)" in missing

@@ -339,8 +339,31 @@ def block_performance(folder, criteria):
                      "memory [MB]", "pair pass"], rows)
 
 
+def _duration(seconds: float) -> str:
+    return f"{seconds / 60:.0f} min" if seconds < 5400 else f"{seconds / 3600:.1f} h"
+
+
+def block_others(folder, criteria, conv=CONVERGENCE, full=FULL):
+    """The other two publications, each with its engine, run count and cost (README.md)."""
+    tier = _manifest(folder)
+    parts = []
+    for label, what, f in (("resolution convergence", "", conv),
+                           ("full reproduction", ": θ × D sweeps, absorption modes, long "
+                                                 "current runs, hard cases", full)):
+        man = _manifest(f)
+        if not man:
+            parts.append(f"the {label} (not published)")
+            continue
+        same = tier and man["engine"] == tier["engine"]
+        parts.append(f"the {label} (`{man['config']}`{what}; `{man['engine']}`"
+                     + ("" if same else ", not the tier's")
+                     + f", {len(man['runs'])} runs, {_duration(man['wall_s_total'])})")
+    return ("[docs/validation/](docs/validation/README.md) has every table and figure with "
+            "its engine: the tier's, " + " and ".join(parts) + ".")
+
+
 BLOCKS = {"summary": block_summary, "factors": block_factors, "scenes": block_scenes,
-          "performance": block_performance}
+          "performance": block_performance, "others": block_others}
 
 
 def render_readme(text: str, folder=TIER, criteria=None) -> str:
