@@ -339,6 +339,10 @@ def block_performance(folder, criteria):
                      "memory [MB]", "pair pass"], rows)
 
 
+# what the full reproduction adds to the tier, as the README and the validation page say it
+FULL_WHAT = "θ × D sweeps, absorption modes, long current runs, hard cases"
+
+
 def _duration(seconds: float) -> str:
     return f"{seconds / 60:.0f} min" if seconds < 5400 else f"{seconds / 3600:.1f} h"
 
@@ -348,8 +352,7 @@ def block_others(folder, criteria, conv=CONVERGENCE, full=FULL):
     tier = _manifest(folder)
     parts = []
     for label, what, f in (("resolution convergence", "", conv),
-                           ("full reproduction", ": θ × D sweeps, absorption modes, long "
-                                                 "current runs, hard cases", full)):
+                           ("full reproduction", f": {FULL_WHAT}", full)):
         man = _manifest(f)
         if not man:
             parts.append(f"the {label} (not published)")
@@ -459,8 +462,7 @@ def render_validation_page(folder=TIER, full=FULL, criteria=None, conv=CONVERGEN
     if fman or (full / "tables").is_dir():
         eng = fman["engine"] if fman else "unknown"
         out += ["## The full reproduction", "",
-                f"`config/config.yaml`: the convergence series, the θ × D sweep, the absorption "
-                f"modes, the long current runs and the hard cases. Engine `{eng}`"
+                f"`config/config.yaml`: the convergence series, {FULL_WHAT}. Engine `{eng}`"
                 + (" (an earlier engine than the tier's: these tables are kept until the "
                    "full reproduction is rerun at the tier's engine)"
                    if man and fman and fman["engine"] != man["engine"] else "") + ".", ""]
