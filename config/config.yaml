@@ -1,4 +1,6 @@
 # The full reproduction on 2 cores: `snakemake --cores 2` (docs/workflow.md: stages, cost).
+# Its scenes are those of validation.yaml, convergence.yaml, studies.yaml and cfl.yaml, each
+# published on its own (tests/test_publications.py keeps this file their union).
 # Run labels are [A-Za-z0-9_]+; each names a scene file, the analysis it gets, and overrides.
 results: results
 threads: 2
@@ -7,7 +9,7 @@ scenes:
   dam_break: {scene: config/scenes/dam_break.yaml, analysis: dam_break, dp: 0.00365, t_end: 1.0, snapshot_every: 0.05}
   # the Umeyama scenes at their own defaults (the current scenes: seiche ramp, no lid, 30 s)
   wave_alone: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, t_end: 20.0}
-  current_alone: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.01, snapshot_every: 5.0}
+  current_alone: {scene: config/scenes/current_alone.yaml, analysis: current, dp: 0.01}
   wave_following_current: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.01}
   wave_opposing_current: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.01}
   # the time-step lever: the scenes at the schema's default CFL 0.2, against their 0.5 (0.4 with waves on a current; docs/notes/step-cost.md)

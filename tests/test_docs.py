@@ -153,8 +153,10 @@ def test_the_convergence_block_shows_each_factor_and_its_order(tmp_path):
 
 
 def test_the_readme_names_each_publications_engine(tmp_path):
-    """The README's line on the convergence study and the full reproduction names the engine,
-    run count and cost of each from its MANIFEST.json, and says when it is not the tier's."""
+    """The README's line on the other publications names the engine, run count and cost of
+    each from its MANIFEST.json and says when it is not the tier's; it calls them the full
+    reproduction only when every one is at the tier's engine, and until then names the
+    earlier full reproduction."""
     import json
 
     sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
@@ -171,10 +173,22 @@ def test_the_readme_names_each_publications_engine(tmp_path):
 
     tier = manifest("tier", "aaaa", [60.0])
     conv = manifest("conv", "aaaa", [1800.0, 1200.0])
-    full = manifest("full", "bbbb", [3600.0] * 3)
-    block = publish.block_others(tier, {}, conv=conv, full=full)
-    conv_part, full_part = block.split(" and the full reproduction")
+    studies = manifest("studies", "bbbb", [3600.0] * 3)
+    old = manifest("old", "cccc", [600.0] * 4)
+    others = [("convergence", "", conv), ("studies", "sweeps", studies),
+              ("cfl runs", "", tmp_path / "none")]
+    block = publish.block_others(tier, {}, others=others, full=old)
+    conv_part, rest = block.split(", the studies")
     assert "`aaaa`, 2 runs, 50 min)" in conv_part and "not the tier's" not in conv_part
-    assert "`bbbb`, not the tier's, 3 runs, 3.0 h)" in full_part
-    missing = publish.block_others(tier, {}, conv=conv, full=tmp_path / "none")
-    assert "the full reproduction (not published)" in missing
+    assert " (`config/studies.yaml`: sweeps; `bbbb`, not the tier's, 3 runs, 3.0 h)" in rest
+    assert "the cfl runs (not published)." in rest
+    assert "the earlier full reproduction stays (`config/old.yaml`; `cccc`, 4 runs, 40 min)" in rest
+    assert "Together" not in block
+    # all at the tier's engine: the full reproduction, its runs and cost summed
+    cfl = manifest("cfl", "aaaa", [1200.0])
+    studies_a = manifest("studies_a", "aaaa", [3600.0] * 3)
+    others = [("convergence", "", conv), ("studies", "sweeps", studies_a), ("cfl runs", "", cfl)]
+    block = publish.block_others(tier, {}, others=others, full=old)
+    assert block.endswith("Together they are the full reproduction, `config/config.yaml`: "
+                          "7 runs at engine `aaaa`, 4.2 h on 2 cores.")
+    assert "earlier" not in block and "not the tier's" not in block

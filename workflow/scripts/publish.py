@@ -35,6 +35,12 @@ ROOT = Path(__file__).resolve().parents[2]
 TIER = ROOT / "docs" / "validation" / "tier"
 FULL = ROOT / "docs" / "validation" / "full"
 CONVERGENCE = ROOT / "docs" / "validation" / "convergence"
+STUDIES = ROOT / "docs" / "validation" / "studies"
+CFL = ROOT / "docs" / "validation" / "cfl"
+# the configs whose union is config/config.yaml, each rerun in one sitting and published on
+# its own (tests/test_publications.py keeps the union equal to the full config)
+PUBLICATIONS = [("validation.yaml", TIER), ("convergence.yaml", CONVERGENCE),
+                ("studies.yaml", STUDIES), ("cfl.yaml", CFL)]
 CRITERIA = ROOT / "config" / "criteria.yaml"
 VALIDATION_PAGE = ROOT / "docs" / "validation" / "README.md"
 README = ROOT / "README.md"
@@ -339,30 +345,58 @@ def block_performance(folder, criteria):
                      "memory [MB]", "pair pass"], rows)
 
 
-# what the full reproduction adds to the tier, as the README and the validation page say it
-FULL_WHAT = "θ × D sweeps, absorption modes, long current runs, hard cases"
+# the publications besides the tier, as the README and the validation page name them: label,
+# what it holds, its folder
+STUDIES_WHAT = "start-ups, long current runs, θ × D sweeps, absorption modes, hard cases"
+CFL_WHAT = "the current scenes at CFL 0.2"
+# (the README's line says what each holds in fewer words than the validation page)
+OTHERS = [("resolution convergence", "", CONVERGENCE),
+          ("studies", "sweeps, absorption, hard cases, long runs", STUDIES),
+          ("CFL 0.2 runs", "", CFL)]
 
 
 def _duration(seconds: float) -> str:
     return f"{seconds / 60:.0f} min" if seconds < 5400 else f"{seconds / 3600:.1f} h"
 
 
-def block_others(folder, criteria, conv=CONVERGENCE, full=FULL):
-    """The other two publications, each with its engine, run count and cost (README.md)."""
+def _complete(tier, others):
+    """The manifests of the other publications when all are at the tier's engine, else None."""
+    mans = [_manifest(f) for _, _, f in others]
+    if tier and all(m and m["engine"] == tier["engine"] for m in mans):
+        return mans
+    return None
+
+
+def block_others(folder, criteria, others=None, full=FULL):
+    """The other publications, each with its engine, run count and cost (README.md); whether
+    together with the tier they are the full reproduction at the tier's engine; until they
+    are, the earlier full reproduction where it is still published."""
     tier = _manifest(folder)
+    others = OTHERS if others is None else others
     parts = []
-    for label, what, f in (("resolution convergence", "", conv),
-                           ("full reproduction", f": {FULL_WHAT}", full)):
+    for label, what, f in others:
         man = _manifest(f)
         if not man:
             parts.append(f"the {label} (not published)")
             continue
         same = tier and man["engine"] == tier["engine"]
-        parts.append(f"the {label} (`{man['config']}`{what}; `{man['engine']}`"
-                     + ("" if same else ", not the tier's")
+        parts.append(f"the {label} (`{man['config']}`" + (f": {what}" if what else "")
+                     + f"; `{man['engine']}`" + ("" if same else ", not the tier's")
                      + f", {len(man['runs'])} runs, {_duration(man['wall_s_total'])})")
-    return ("[docs/validation/](docs/validation/README.md) has every table and figure with "
-            "its engine: the tier's, " + " and ".join(parts) + ".")
+    text = ("[docs/validation/](docs/validation/README.md) has every table and figure with "
+            "its engine: the tier's, " + ", ".join(parts[:-1]) + " and " + parts[-1] + ".")
+    mans = _complete(tier, others)
+    if mans:
+        runs = len(tier["runs"]) + sum(len(m["runs"]) for m in mans)
+        wall = tier["wall_s_total"] + sum(m["wall_s_total"] for m in mans)
+        return text + (f" Together they are the full reproduction, `config/config.yaml`: "
+                       f"{runs} runs at engine `{tier['engine']}`, {_duration(wall)} on 2 cores.")
+    fman = _manifest(full)
+    if fman:
+        text += (f" Until all are at the tier's engine, the earlier full reproduction stays "
+                 f"(`{fman['config']}`; `{fman['engine']}`, {len(fman['runs'])} runs, "
+                 f"{_duration(fman['wall_s_total'])}).")
+    return text
 
 
 BLOCKS = {"summary": block_summary, "factors": block_factors, "scenes": block_scenes,
@@ -421,7 +455,40 @@ def block_convergence(folder):
     return md_table(head, rows, ["---", "---"] + ["---:"] * 5 + ["---"])
 
 
-def render_validation_page(folder=TIER, full=FULL, criteria=None, conv=CONVERGENCE) -> str:
+def _section(title, what, f, tier, runs=True):
+    """A publication's section of the validation page: engine, config, cost, its runs with
+    their wall times, links to its tables and figures; nothing when it is not published."""
+    man = _manifest(f)
+    if not man and not (f / "tables").is_dir():
+        return []
+    eng = man["engine"] if man else "unknown"
+    rel = f.relative_to(VALIDATION_PAGE.parent).as_posix()
+    cfg = man["config"] if man else "unknown"
+    out = [f"## {title}", "",
+           f"`{cfg}`: {what}. Engine `{eng}`"
+           + (" (not the tier's)" if tier and man and eng != tier["engine"] else "")
+           + (f", {len(man['runs'])} runs, {_duration(man['wall_s_total'])} of simulation on "
+              "2 cores" if man else "")
+           + (f", published {man['published_utc']}" if man and "published_utc" in man else "")
+           + f". Files: [`{rel}/`]({rel}/)"
+           + (f", [`MANIFEST.json`]({rel}/MANIFEST.json)" if man else "") + "."
+           + (f" {man['note'][:1].upper()}{man['note'][1:]}." if man and man.get("note")
+              else ""), ""]
+    if man and runs:
+        rows = [[f"`{r}`", f"{d['dp_m']:g}", f"{d['particles']:,}".replace(",", " "),
+                 f"{d['simulated_s']:.0f}", f"{d['wall_s'] / 60:.1f}"]
+                for r, d in sorted(man["runs"].items())]
+        out += [md_table(["run", "dp [m]", "particles", "simulated [s]", "wall [min]"], rows), ""]
+    out += [f"- [`{t.name}`]({rel}/tables/{t.name})" for t in sorted((f / "tables").glob("*.md"))]
+    out.append("")
+    figs = sorted((f / "figures").glob("*.png"))
+    if figs:
+        out += ["Figures: " + ", ".join(f"[`{g.stem}`]({rel}/figures/{g.name})" for g in figs), ""]
+    return out
+
+
+def render_validation_page(folder=TIER, full=FULL, criteria=None, conv=CONVERGENCE,
+                           studies=STUDIES, cfl=CFL) -> str:
     criteria = criteria or yaml.safe_load(CRITERIA.read_text())
     man = _manifest(folder)
     out = ["# Validation results", "",
@@ -458,20 +525,19 @@ def render_validation_page(folder=TIER, full=FULL, criteria=None, conv=CONVERGEN
                 f"the GCI, [`waves.csv`](convergence/tables/waves.csv) every run."
                 + (f" {cman['note']}" if cman.get("note") else ""), "",
                 block_convergence(conv), ""]
-    fman = _manifest(full)
-    if fman or (full / "tables").is_dir():
-        eng = fman["engine"] if fman else "unknown"
-        out += ["## The full reproduction", "",
-                f"`config/config.yaml`: the convergence series, {FULL_WHAT}. Engine `{eng}`"
-                + (" (an earlier engine than the tier's: these tables are kept until the "
-                   "full reproduction is rerun at the tier's engine)"
-                   if man and fman and fman["engine"] != man["engine"] else "") + ".", ""]
-        for t in sorted((full / "tables").glob("*.md")):
-            out.append(f"- [`{t.name}`](full/tables/{t.name})")
-        out.append("")
-        figs = sorted((full / "figures").glob("*.png"))
-        if figs:
-            out += ["Figures: " + ", ".join(f"[`{f.stem}`](full/figures/{f.name})" for f in figs), ""]
+    for title, what, f in (("The studies", STUDIES_WHAT, studies),
+                           ("The time-step runs", CFL_WHAT, cfl)):
+        out += _section(title, what, f, man)
+    mans = _complete(man, [("", "", conv), ("", "", studies), ("", "", cfl)])
+    if mans:
+        out += ["The tier, the convergence study, the studies and the time-step runs together "
+                "are the full reproduction, `config/config.yaml`, at engine "
+                f"`{man['engine']}`.", ""]
+    elif _manifest(full) or (full / "tables").is_dir():
+        fman = _manifest(full)
+        out += _section("The earlier full reproduction", "the convergence series, " + STUDIES_WHAT
+                        + "; kept until the publications above are all at the tier's engine",
+                        full, man, runs=False)
     return "\n".join(out).rstrip() + "\n"
 
 
