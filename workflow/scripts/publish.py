@@ -455,6 +455,15 @@ def block_convergence(folder):
     return md_table(head, rows, ["---", "---"] + ["---:"] * 5 + ["---"])
 
 
+def _runs_table(man):
+    """A publication's runs from its manifest: spacing, size, simulated time and wall time."""
+    rows = [[f"`{r}`", f"{d['dp_m']:g}", f"{d['particles']:,}".replace(",", " "),
+             f"{d['simulated_s']:.0f}", f"{d['wall_s'] / 60:.1f}", d.get("threads", "")]
+            for r, d in sorted(man["runs"].items())]
+    return md_table(["run", "dp [m]", "particles", "simulated [s]", "wall [min]", "threads"],
+                    rows)
+
+
 def _section(title, what, f, tier, runs=True):
     """A publication's section of the validation page: engine, config, cost, its runs with
     their wall times, links to its tables and figures; nothing when it is not published."""
@@ -475,10 +484,7 @@ def _section(title, what, f, tier, runs=True):
            + (f" {man['note'][:1].upper()}{man['note'][1:]}." if man and man.get("note")
               else ""), ""]
     if man and runs:
-        rows = [[f"`{r}`", f"{d['dp_m']:g}", f"{d['particles']:,}".replace(",", " "),
-                 f"{d['simulated_s']:.0f}", f"{d['wall_s'] / 60:.1f}"]
-                for r, d in sorted(man["runs"].items())]
-        out += [md_table(["run", "dp [m]", "particles", "simulated [s]", "wall [min]"], rows), ""]
+        out += [_runs_table(man), ""]
     out += [f"- [`{t.name}`]({rel}/tables/{t.name})" for t in sorted((f / "tables").glob("*.md"))]
     out.append("")
     figs = sorted((f / "figures").glob("*.png"))
@@ -524,7 +530,7 @@ def render_validation_page(folder=TIER, full=FULL, criteria=None, conv=CONVERGEN
                 f"[`convergence.md`](convergence/tables/convergence.md) has every metric and "
                 f"the GCI, [`waves.csv`](convergence/tables/waves.csv) every run."
                 + (f" {cman['note']}" if cman.get("note") else ""), "",
-                block_convergence(conv), ""]
+                block_convergence(conv), "", _runs_table(cman), ""]
     for title, what, f in (("The studies", STUDIES_WHAT, studies),
                            ("The time-step runs", CFL_WHAT, cfl)):
         out += _section(title, what, f, man)
