@@ -162,24 +162,27 @@ def test_the_readme_names_each_publications_engine(tmp_path):
     sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
     import publish
 
-    def manifest(name, engine, walls):
+    def manifest(name, engine, walls, threads=2):
         d = tmp_path / name
         d.mkdir()
-        runs = {f"r{i}": {"engine": engine, "wall_s": w} for i, w in enumerate(walls)}
+        runs = {f"r{i}": {"engine": engine, "wall_s": w, "threads": threads}
+                for i, w in enumerate(walls)}
         (d / "MANIFEST.json").write_text(json.dumps(
             {"engine": engine, "config": f"config/{name}.yaml", "runs": runs,
              "wall_s_total": sum(walls)}))
         return d
 
     tier = manifest("tier", "aaaa", [60.0])
-    conv = manifest("conv", "aaaa", [1800.0, 1200.0])
+    # run on one thread where the tier ran on two: the README says so
+    conv = manifest("conv", "aaaa", [1800.0, 1200.0], threads=1)
     studies = manifest("studies", "bbbb", [3600.0] * 3)
     old = manifest("old", "cccc", [600.0] * 4)
     others = [("convergence", "", conv), ("studies", "sweeps", studies),
               ("cfl runs", "", tmp_path / "none")]
     block = publish.block_others(tier, {}, others=others, full=old)
     conv_part, rest = block.split(", the studies")
-    assert "`aaaa`, 2 runs, 50 min)" in conv_part and "not the tier's" not in conv_part
+    assert "`aaaa`, 2 runs, 50 min on 1 thread)" in conv_part
+    assert "not the tier's" not in conv_part
     assert " (`config/studies.yaml`: sweeps; `bbbb`, not the tier's, 3 runs, 3.0 h)" in rest
     assert "the cfl runs (not published)." in rest
     assert "the earlier full reproduction stays (`config/old.yaml`; `cccc`, 4 runs, 40 min)" in rest

@@ -359,6 +359,16 @@ def _duration(seconds: float) -> str:
     return f"{seconds / 60:.0f} min" if seconds < 5400 else f"{seconds / 3600:.1f} h"
 
 
+def _threads(man) -> str:
+    """The thread count of a publication's runs as the README says it: '1 thread', '2 threads'
+    or 'mixed threads'."""
+    n = {r.get("threads") for r in man["runs"].values()}
+    if len(n) != 1 or None in n:
+        return "mixed threads"
+    k = n.pop()
+    return f"{k} thread" + ("" if k == 1 else "s")
+
+
 def _complete(tier, others):
     """The manifests of the other publications when all are at the tier's engine, else None."""
     mans = [_manifest(f) for _, _, f in others]
@@ -380,9 +390,11 @@ def block_others(folder, criteria, others=None, full=FULL):
             parts.append(f"the {label} (not published)")
             continue
         same = tier and man["engine"] == tier["engine"]
+        threads = _threads(man)
         parts.append(f"the {label} (`{man['config']}`" + (f": {what}" if what else "")
                      + f"; `{man['engine']}`" + ("" if same else ", not the tier's")
-                     + f", {len(man['runs'])} runs, {_duration(man['wall_s_total'])})")
+                     + f", {len(man['runs'])} runs, {_duration(man['wall_s_total'])}"
+                     + (f" on {threads}" if tier and threads != _threads(tier) else "") + ")")
     text = ("[docs/validation/](docs/validation/README.md) has every table and figure with "
             "its engine: the tier's, " + ", ".join(parts[:-1]) + " and " + parts[-1] + ".")
     mans = _complete(tier, others)
