@@ -369,9 +369,9 @@ def _threads(man) -> str:
     return f"{k} thread" + ("" if k == 1 else "s")
 
 
-def _complete(tier, others):
+def _complete(tier, folders):
     """The manifests of the other publications when all are at the tier's engine, else None."""
-    mans = [_manifest(f) for _, _, f in others]
+    mans = [_manifest(f) for f in folders]
     if tier and all(m and m["engine"] == tier["engine"] for m in mans):
         return mans
     return None
@@ -397,7 +397,7 @@ def block_others(folder, criteria, others=None, full=FULL):
                      + (f" on {threads}" if tier and threads != _threads(tier) else "") + ")")
     text = ("[docs/validation/](docs/validation/README.md) has every table and figure with "
             "its engine: the tier's, " + ", ".join(parts[:-1]) + " and " + parts[-1] + ".")
-    mans = _complete(tier, others)
+    mans = _complete(tier, [f for _, _, f in others])
     if mans:
         runs = len(tier["runs"]) + sum(len(m["runs"]) for m in mans)
         wall = tier["wall_s_total"] + sum(m["wall_s_total"] for m in mans)
@@ -546,13 +546,11 @@ def render_validation_page(folder=TIER, full=FULL, criteria=None, conv=CONVERGEN
     for title, what, f in (("The studies", STUDIES_WHAT, studies),
                            ("The time-step runs", CFL_WHAT, cfl)):
         out += _section(title, what, f, man)
-    mans = _complete(man, [("", "", conv), ("", "", studies), ("", "", cfl)])
-    if mans:
+    if _complete(man, [conv, studies, cfl]):
         out += ["The tier, the convergence study, the studies and the time-step runs together "
                 "are the full reproduction, `config/config.yaml`, at engine "
                 f"`{man['engine']}`.", ""]
-    elif _manifest(full) or (full / "tables").is_dir():
-        fman = _manifest(full)
+    else:
         out += _section("The earlier full reproduction", "the convergence series, " + STUDIES_WHAT
                         + "; kept until the publications above are all at the tier's engine",
                         full, man, runs=False)
