@@ -192,6 +192,55 @@ def test_the_readme_names_each_publications_engine(tmp_path):
     studies_a = manifest("studies_a", "aaaa", [3600.0] * 3)
     others = [("convergence", "", conv), ("studies", "sweeps", studies_a), ("cfl runs", "", cfl)]
     block = publish.block_others(tier, {}, others=others, full=old)
-    assert block.endswith("Together they are the full reproduction, `config/config.yaml`: "
-                          "7 runs at engine `aaaa`, 4.2 h on 2 cores.")
+    assert block.endswith("Together they are the full reproduction (`config/config.yaml`) at the "
+                          "tier's engine: 7 runs, 4.2 h of wall time summed.")
     assert "earlier" not in block and "not the tier's" not in block
+
+
+def test_the_time_step_block_compares_each_scene_with_cfl_02(tmp_path):
+    """The validation page's step table: the metric at both steps, their difference, the ratio
+    of steps and of wall times; a pair not yet published is left out."""
+    import json
+
+    import pandas as pd
+
+    sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+    import publish
+
+    def folder(name, waves, runs, cpu="CPU A"):
+        d = tmp_path / name / "tables"
+        d.mkdir(parents=True)
+        pd.DataFrame(waves).to_csv(d / "waves.csv", index=False)
+        pd.DataFrame(runs).to_csv(d / "runs.csv", index=False)
+        (d.parent / "MANIFEST.json").write_text(json.dumps({"machine": {"cpu": cpu, "cpus": 2}}))
+        return d.parent
+
+    w = {k: 0.0 for k, _, _ in publish.TIME_STEP_ROWS["waves.csv"]}
+    tier = folder("tier", [dict(w, run="wave_opposing_current", H_rel_error=-0.0646)],
+                  [dict(run="wave_opposing_current", scene="wave_opposing_current",
+                        steps=50000, wall_s=1000.0)])
+    cfl = folder("cfl", [dict(w, run="wave_opposing_current_cfl02", H_rel_error=-0.0600)],
+                 [dict(run="wave_opposing_current_cfl02", scene="wave_opposing_current",
+                       steps=100000, wall_s=2500.0)])
+    pairs = [("waves opposing", "waves.csv", "wave_opposing_current",
+              "wave_opposing_current_cfl02", cfl),
+             ("current alone", "currents.csv", "current_alone", "current_alone_cfl02", cfl)]
+    block = publish.block_time_step(tier, pairs)
+    rows = [[c.strip() for c in line.strip("|").split("|")] for line in block.splitlines()[2:]]
+    cfl_scene = publish._scene_cfl("wave_opposing_current")
+    assert rows[0][:2] == [f"waves opposing (`wave_opposing_current`, CFL {cfl_scene:g})",
+                           "H at 3L − theory [%]"]
+    assert rows[0][2:] == ["-6.00", "-6.46", "-0.46"]
+    assert ["", "steps", "100 000", "50 000", "× 0.50"] in rows
+    assert ["", "wall [s]", "2500", "1000", "× 0.40"] in rows
+    assert not any("current alone" in r[0] for r in rows)      # not published: left out
+    assert len(rows) == len(publish.TIME_STEP_ROWS["waves.csv"]) + 2
+    assert publish.block_time_step(tier, pairs[1:]) == ""
+    # the same runs published from another CPU: no wall-time ratio
+    other = folder("other", [dict(w, run="wave_opposing_current_cfl02", H_rel_error=-0.0646)],
+                   [dict(run="wave_opposing_current_cfl02", scene="wave_opposing_current",
+                         steps=100000, wall_s=2500.0)], cpu="CPU B")
+    rows = [[c.strip() for c in line.strip("|").split("|")]
+            for line in publish.block_time_step(tier, [(*pairs[0][:4], other)]).splitlines()[2:]]
+    assert ["", "wall [s]", "2500", "1000", "another CPU"] in rows
+    assert rows[0][4] == "+0.00"                                  # no negative zero

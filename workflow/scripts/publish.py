@@ -401,8 +401,8 @@ def block_others(folder, criteria, others=None, full=FULL):
     if mans:
         runs = len(tier["runs"]) + sum(len(m["runs"]) for m in mans)
         wall = tier["wall_s_total"] + sum(m["wall_s_total"] for m in mans)
-        return text + (f" Together they are the full reproduction, `config/config.yaml`: "
-                       f"{runs} runs at engine `{tier['engine']}`, {_duration(wall)} on 2 cores.")
+        return text + (f" Together they are the full reproduction (`config/config.yaml`) at "
+                       f"the tier's engine: {runs} runs, {_duration(wall)} of wall time summed.")
     fman = _manifest(full)
     if fman:
         text += (f" Until all are at the tier's engine, the earlier full reproduction stays "
@@ -465,6 +465,76 @@ def block_convergence(folder):
         cols = ["coarse", "medium", "fine"]
     head = ["series", "metric", *cols, "observed order", "extrapolated", "how"]
     return md_table(head, rows, ["---", "---"] + ["---:"] * 5 + ["---"])
+
+
+# the time-step pairs: each scene at its own CFL and at the schema's default 0.2, where each
+# run is published (label, analysis table, run at the scene's CFL in the tier, run at 0.2, the
+# publication that holds it)
+TIME_STEP_PAIRS = [("waves alone", "waves.csv", "wave_alone", "wave_alone_cfl02", TIER),
+                   ("waves opposing the current", "waves.csv", "wave_opposing_current",
+                    "wave_opposing_current_cfl02", CFL),
+                   ("current alone", "currents.csv", "current_alone", "current_alone_cfl02", CFL)]
+# the metrics each pair compares: column, label, scale
+TIME_STEP_ROWS = {"waves.csv": [("H_rel_error", "H at 3L − theory [%]", 100.0),
+                                ("L_rel_error", "L − Fenton [%]", 100.0),
+                                ("Kr", "K_r [%]", 100.0),
+                                ("decay_per_wavelength", "decay per L [%]", 100.0),
+                                ("u_crest_nrmse", "u crest NRMSE [%]", 100.0),
+                                ("u_mean_nrmse", "u mean NRMSE [%]", 100.0)],
+                  "currents.csv": [("u_mean_nrmse", "profile NRMSE [%]", 100.0),
+                                   ("u_depth_mean_rel_error", "depth mean − U [%]", 100.0),
+                                   ("eta_3L_max_abs_m", r"max \|η\| at 3L [mm]", 1e3)]}
+
+
+def _scene_cfl(scene: str) -> float:
+    raw = yaml.safe_load((ROOT / "config" / "scenes" / f"{scene}.yaml").read_text())
+    return float((raw.get("physics") or {}).get("cfl", 0.2))
+
+
+def _signed(v: float) -> str:
+    """A difference to two decimals, with no minus sign on a zero."""
+    t = f"{v:+.2f}"
+    return "+0.00" if t == "-0.00" else t
+
+
+def _same_machine(a: Path, b: Path) -> bool:
+    """Whether two publications ran on the same CPU model and core count, as their manifests
+    say; a publication is on its own machine."""
+    if a == b:
+        return True
+    ma, mb = _manifest(a), _manifest(b)
+    key = lambda m: (m["machine"].get("cpu"), m["machine"].get("cpus")) if m else None
+    return bool(ma and mb and key(ma)[0] and key(ma) == key(mb))
+
+
+def block_time_step(tier=TIER, pairs=None):
+    """Each scene at its own CFL against the same scene at 0.2: the metrics, the steps and the
+    wall time, from the published tables; pairs not yet published are left out."""
+    rows = []
+    for label, table, run, run02, f02 in TIME_STEP_PAIRS if pairs is None else pairs:
+        a, b = _read(tier, table), _read(f02, table)
+        ra, rb = _read(tier, "runs.csv"), _read(f02, "runs.csv")
+        if any(x is None for x in (a, b, ra, rb)) or run not in set(a["run"]) \
+                or run02 not in set(b["run"]):
+            continue
+        ma, mb = a.set_index("run").loc[run], b.set_index("run").loc[run02]
+        ca, cb = ra.set_index("run").loc[run], rb.set_index("run").loc[run02]
+        cfl = _scene_cfl(str(ca["scene"]))
+        head = f"{label} (`{run}`, CFL {cfl:g})"
+        for key, name, scale in TIME_STEP_ROWS[table]:
+            rows.append([head, name, f"{scale * mb[key]:.2f}", f"{scale * ma[key]:.2f}",
+                         _signed(scale * (ma[key] - mb[key]))])
+            head = ""
+        rows.append(["", "steps", f"{int(cb['steps']):,}".replace(",", " "),
+                     f"{int(ca['steps']):,}".replace(",", " "),
+                     f"× {ca['steps'] / cb['steps']:.2f}"])
+        rows.append(["", "wall [s]", f"{cb['wall_s']:.0f}", f"{ca['wall_s']:.0f}",
+                     f"× {ca['wall_s'] / cb['wall_s']:.2f}" if _same_machine(tier, f02)
+                     else "another CPU"])
+    if not rows:
+        return ""
+    return md_table(["scene", "metric", "CFL 0.2", "the scene's CFL", "difference"], rows,
+                    ["---", "---", "---:", "---:", "---:"])
 
 
 def _runs_table(man):
@@ -543,9 +613,16 @@ def render_validation_page(folder=TIER, full=FULL, criteria=None, conv=CONVERGEN
                 f"the GCI, [`waves.csv`](convergence/tables/waves.csv) every run."
                 + (f" {cman['note']}" if cman.get("note") else ""), "",
                 block_convergence(conv), "", _runs_table(cman), ""]
-    for title, what, f in (("The studies", STUDIES_WHAT, studies),
-                           ("The time-step runs", CFL_WHAT, cfl)):
-        out += _section(title, what, f, man)
+    out += _section("The studies", STUDIES_WHAT, studies, man)
+    out += _section("The time-step runs", CFL_WHAT, cfl, man)
+    pairs = [(*p[:4], cfl if p[4] == CFL else folder) for p in TIME_STEP_PAIRS]
+    step = block_time_step(folder, pairs)
+    if step:
+        out += ["### The scenes' step against CFL 0.2", "",
+                "Each scene at the CFL its file sets, in the tier, and the same scene at the "
+                "schema's default 0.2 (the difference is the scene's CFL less 0.2; "
+                "docs/notes/step-cost.md). Wall times are compared only where both "
+                "publications' manifests name the same CPU; the steps' ratio holds on any.", "", step, ""]
     if _complete(man, [conv, studies, cfl]):
         out += ["The tier, the convergence study, the studies and the time-step runs together "
                 "are the full reproduction, `config/config.yaml`, at engine "
