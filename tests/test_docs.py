@@ -223,24 +223,23 @@ def test_the_time_step_block_compares_each_scene_with_cfl_02(tmp_path):
                  [dict(run="wave_opposing_current_cfl02", scene="wave_opposing_current",
                        steps=100000, wall_s=2500.0)])
     pairs = [("waves opposing", "waves.csv", "wave_opposing_current",
-              "wave_opposing_current_cfl02", cfl),
-             ("current alone", "currents.csv", "current_alone", "current_alone_cfl02", cfl)]
-    block = publish.block_time_step(tier, pairs)
+              "wave_opposing_current_cfl02", "cfl"),
+             ("current alone", "currents.csv", "current_alone", "current_alone_cfl02", "cfl")]
+    block = publish.block_time_step(tier, cfl, pairs)
     rows = [[c.strip() for c in line.strip("|").split("|")] for line in block.splitlines()[2:]]
-    cfl_scene = publish._scene_cfl("wave_opposing_current")
-    assert rows[0][:2] == [f"waves opposing (`wave_opposing_current`, CFL {cfl_scene:g})",
+    assert rows[0][:2] == ["waves opposing (`wave_opposing_current`, CFL 0.4)",
                            "H at 3L − theory [%]"]
     assert rows[0][2:] == ["-6.00", "-6.46", "-0.46"]
     assert ["", "steps", "100 000", "50 000", "× 0.50"] in rows
     assert ["", "wall [s]", "2500", "1000", "× 0.40"] in rows
     assert not any("current alone" in r[0] for r in rows)      # not published: left out
     assert len(rows) == len(publish.TIME_STEP_ROWS["waves.csv"]) + 2
-    assert publish.block_time_step(tier, pairs[1:]) == ""
+    assert publish.block_time_step(tier, cfl, pairs[1:]) == ""
     # the same runs published from another CPU: no wall-time ratio
     other = folder("other", [dict(w, run="wave_opposing_current_cfl02", H_rel_error=-0.0646)],
                    [dict(run="wave_opposing_current_cfl02", scene="wave_opposing_current",
                          steps=100000, wall_s=2500.0)], cpu="CPU B")
     rows = [[c.strip() for c in line.strip("|").split("|")]
-            for line in publish.block_time_step(tier, [(*pairs[0][:4], other)]).splitlines()[2:]]
+            for line in publish.block_time_step(tier, other, pairs[:1]).splitlines()[2:]]
     assert ["", "wall [s]", "2500", "1000", "another CPU"] in rows
     assert rows[0][4] == "+0.00"                                  # no negative zero

@@ -145,6 +145,11 @@ def md_table(header, rows, align=None):
     return "\n".join(out)
 
 
+def _count(n) -> str:
+    """A count with a thin space between thousands, as the tables write them: 34 902."""
+    return f"{int(n):,}".replace(",", " ")
+
+
 def _read(folder: Path, name: str):
     p = folder / "tables" / name
     return pd.read_csv(p) if p.is_file() else None
@@ -332,8 +337,8 @@ def block_performance(folder, criteria):
     rows = []
     for _, r in runs.iterrows():
         b = _benchmark(folder, r["run"])
-        rows.append((f"`{r['run']}`", f"{int(r['particles']):,}".replace(",", " "),
-                     f"{int(r['steps']):,}".replace(",", " "), f"{float(r['simulated_s']):.0f}",
+        rows.append((f"`{r['run']}`", _count(r["particles"]),
+                     _count(r["steps"]), f"{float(r['simulated_s']):.0f}",
                      f"{float(r['wall_s']):.0f}", f"{float(r['wall_s']) / float(r['simulated_s']):.1f}",
                      f"{float(r['particle_steps_per_s']) / 1e6:.2f}",
                      "" if b is None else f"{float(b['cpu_time']):.0f}",
@@ -467,13 +472,12 @@ def block_convergence(folder):
     return md_table(head, rows, ["---", "---"] + ["---:"] * 5 + ["---"])
 
 
-# the time-step pairs: each scene at its own CFL and at the schema's default 0.2, where each
-# run is published (label, analysis table, run at the scene's CFL in the tier, run at 0.2, the
-# publication that holds it)
-TIME_STEP_PAIRS = [("waves alone", "waves.csv", "wave_alone", "wave_alone_cfl02", TIER),
+# the time-step pairs: each scene at its own CFL, in the tier, and at CFL 0.2 (label, analysis
+# table, run in the tier, run at 0.2, whether the tier or the CFL publication holds that run)
+TIME_STEP_PAIRS = [("waves alone", "waves.csv", "wave_alone", "wave_alone_cfl02", "tier"),
                    ("waves opposing the current", "waves.csv", "wave_opposing_current",
-                    "wave_opposing_current_cfl02", CFL),
-                   ("current alone", "currents.csv", "current_alone", "current_alone_cfl02", CFL)]
+                    "wave_opposing_current_cfl02", "cfl"),
+                   ("current alone", "currents.csv", "current_alone", "current_alone_cfl02", "cfl")]
 # the metrics each pair compares: column, label, scale
 TIME_STEP_ROWS = {"waves.csv": [("H_rel_error", "H at 3L − theory [%]", 100.0),
                                 ("L_rel_error", "L − Fenton [%]", 100.0),
@@ -484,11 +488,6 @@ TIME_STEP_ROWS = {"waves.csv": [("H_rel_error", "H at 3L − theory [%]", 100.0)
                   "currents.csv": [("u_mean_nrmse", "profile NRMSE [%]", 100.0),
                                    ("u_depth_mean_rel_error", "depth mean − U [%]", 100.0),
                                    ("eta_3L_max_abs_m", r"max \|η\| at 3L [mm]", 1e3)]}
-
-
-def _scene_cfl(scene: str) -> float:
-    raw = yaml.safe_load((ROOT / "config" / "scenes" / f"{scene}.yaml").read_text())
-    return float((raw.get("physics") or {}).get("cfl", 0.2))
 
 
 def _signed(v: float) -> str:
@@ -503,15 +502,19 @@ def _same_machine(a: Path, b: Path) -> bool:
     if a == b:
         return True
     ma, mb = _manifest(a), _manifest(b)
-    key = lambda m: (m["machine"].get("cpu"), m["machine"].get("cpus")) if m else None
-    return bool(ma and mb and key(ma)[0] and key(ma) == key(mb))
+    if not (ma and mb and ma["machine"].get("cpu")):
+        return False
+    return all(ma["machine"].get(k) == mb["machine"].get(k) for k in ("cpu", "cpus"))
 
 
-def block_time_step(tier=TIER, pairs=None):
+def block_time_step(tier=TIER, cfl=CFL, pairs=TIME_STEP_PAIRS):
     """Each scene at its own CFL against the same scene at 0.2: the metrics, the steps and the
     wall time, from the published tables; pairs not yet published are left out."""
+    from sph.config import load_scene   # the scene's CFL with the schema's defaults
+
     rows = []
-    for label, table, run, run02, f02 in TIME_STEP_PAIRS if pairs is None else pairs:
+    for label, table, run, run02, where in pairs:
+        f02 = tier if where == "tier" else cfl
         a, b = _read(tier, table), _read(f02, table)
         ra, rb = _read(tier, "runs.csv"), _read(f02, "runs.csv")
         if any(x is None for x in (a, b, ra, rb)) or run not in set(a["run"]) \
@@ -519,14 +522,13 @@ def block_time_step(tier=TIER, pairs=None):
             continue
         ma, mb = a.set_index("run").loc[run], b.set_index("run").loc[run02]
         ca, cb = ra.set_index("run").loc[run], rb.set_index("run").loc[run02]
-        cfl = _scene_cfl(str(ca["scene"]))
-        head = f"{label} (`{run}`, CFL {cfl:g})"
+        step = load_scene(ROOT / "config" / "scenes" / f"{ca['scene']}.yaml")["physics"]["cfl"]
+        head = f"{label} (`{run}`, CFL {step:g})"
         for key, name, scale in TIME_STEP_ROWS[table]:
             rows.append([head, name, f"{scale * mb[key]:.2f}", f"{scale * ma[key]:.2f}",
                          _signed(scale * (ma[key] - mb[key]))])
             head = ""
-        rows.append(["", "steps", f"{int(cb['steps']):,}".replace(",", " "),
-                     f"{int(ca['steps']):,}".replace(",", " "),
+        rows.append(["", "steps", _count(cb["steps"]), _count(ca["steps"]),
                      f"× {ca['steps'] / cb['steps']:.2f}"])
         rows.append(["", "wall [s]", f"{cb['wall_s']:.0f}", f"{ca['wall_s']:.0f}",
                      f"× {ca['wall_s'] / cb['wall_s']:.2f}" if _same_machine(tier, f02)
@@ -539,7 +541,7 @@ def block_time_step(tier=TIER, pairs=None):
 
 def _runs_table(man):
     """A publication's runs from its manifest: spacing, size, simulated time and wall time."""
-    rows = [[f"`{r}`", f"{d['dp_m']:g}", f"{d['particles']:,}".replace(",", " "),
+    rows = [[f"`{r}`", f"{d['dp_m']:g}", _count(d["particles"]),
              f"{d['simulated_s']:.0f}", f"{d['wall_s'] / 60:.1f}", d.get("threads", "")]
             for r, d in sorted(man["runs"].items())]
     return md_table(["run", "dp [m]", "particles", "simulated [s]", "wall [min]", "threads"],
@@ -615,8 +617,7 @@ def render_validation_page(folder=TIER, full=FULL, criteria=None, conv=CONVERGEN
                 block_convergence(conv), "", _runs_table(cman), ""]
     out += _section("The studies", STUDIES_WHAT, studies, man)
     out += _section("The time-step runs", CFL_WHAT, cfl, man)
-    pairs = [(*p[:4], cfl if p[4] == CFL else folder) for p in TIME_STEP_PAIRS]
-    step = block_time_step(folder, pairs)
+    step = block_time_step(folder, cfl)
     if step:
         out += ["### The scenes' step against CFL 0.2", "",
                 "Each scene at the CFL its file sets, in the tier, and the same scene at the "
