@@ -285,7 +285,7 @@ def parse_override(text: str):
 
 def _with_parts():
     """The schema with every registered part's section under ``parts``."""
-    from .parts import REGISTRY, current, piston, sponge  # noqa: F401  (registers the parts)
+    from .parts import REGISTRY, current, piston, sponge, standing  # noqa: F401  (registers the parts)
     SCHEMA.fields["parts"] = Dict({name: cls.schema for name, cls in REGISTRY.items()})
     return SCHEMA
 
