@@ -261,8 +261,3 @@ def main(a) -> int:
         with open(a.json, "w") as fh:
             json.dump(rows, fh, indent=2)
     return 0
-
-
-if __name__ == "__main__":
-    from .cli import main as cli_main
-    sys.exit(cli_main(["bench"] + sys.argv[1:]))

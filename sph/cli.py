@@ -156,7 +156,8 @@ def _cmd_export(a) -> int:
 
 def _cmd_animate(a) -> int:
     from .export import animate
-    out = animate(a.run, a.out or str(Path(a.run) / f"particles_{a.field}.gif"), a.field, a.fps)
+    out = animate(a.run, a.out or str(Path(a.run) / f"particles_{a.field}.gif"), a.field, a.fps,
+                  xlim=a.xlim, zlim=a.zlim)
     print(f"wrote {out}")
     return 0
 
@@ -220,6 +221,10 @@ def parser() -> argparse.ArgumentParser:
     m.add_argument("--out", help="output .gif or .mp4 (default RUN/particles_FIELD.gif)")
     m.add_argument("--field", default="u", help="colour by u, w, rho, p or kind (default u)")
     m.add_argument("--fps", type=int, default=8, help="frames per second")
+    m.add_argument("--xlim", type=float, nargs=2, metavar=("X0", "X1"),
+                   help="draw x in [X0, X1] m (default: the whole tank)")
+    m.add_argument("--zlim", type=float, nargs=2, metavar=("Z0", "Z1"),
+                   help="draw z in [Z0, Z1] m (default: the whole tank)")
     m.set_defaults(func=_cmd_animate)
     return ap
 

@@ -8,10 +8,12 @@ ParaView and colour by any field; filter ``kind`` = 0 for the fluid.
 
 ``python -m sph animate RUN --out FILE.gif`` draws the particles coloured by a field
 (``--field u|w|rho|p|kind``), one frame a snapshot, as a GIF through Pillow, or as MP4 where
-``ffmpeg`` is on the path and FILE ends in ``.mp4``.
+``ffmpeg`` is on the path and FILE ends in ``.mp4``; the frame has the aspect of the tank,
+or of the region ``--xlim A B`` / ``--zlim A B`` asks for.
 """
 from __future__ import annotations
 
+import json
 import os
 import shutil
 from pathlib import Path
@@ -79,8 +81,27 @@ def read_pvd(pvd) -> list[tuple[float, Path]]:
             for e in root.iter("DataSet")]
 
 
-def animate(run, out, field="u", fps=8, dpi=100) -> Path:
-    """An animation of the particles coloured by ``field``: GIF (Pillow), or MP4 (ffmpeg)."""
+def frame_size(xlim, zlim, width=10.0, height_max=6.0, extra_w=1.8, extra_h=1.0):
+    """Figure size [in] whose axes hold the region xlim x zlim at equal scale: ``width``
+    wide for a long tank, ``height_max`` tall for a tall one; ``extra_w`` and ``extra_h``
+    are the colour bar's, the labels' and the title's room."""
+    dx, dz = xlim[1] - xlim[0], zlim[1] - zlim[0]
+    aw = width - extra_w
+    ah = aw * dz / dx
+    if ah > height_max - extra_h:
+        ah = height_max - extra_h
+        aw = ah * dx / dz
+    return max(aw + extra_w, 4.5), ah + extra_h, aw
+
+
+def animate(run, out, field="u", fps=8, dpi=100, xlim=None, zlim=None) -> Path:
+    """An animation of the particles coloured by ``field``: GIF (Pillow), or MP4 (ffmpeg).
+
+    The frame has the aspect of the region drawn: the whole tank, walls included, or
+    ``xlim`` / ``zlim`` (pairs, metres; by default the tank's width, and its height up to a
+    tenth above the highest water of any frame). Walls and paddle are grey (coloured too with
+    ``field = kind``), a particle is drawn about one spacing across, the colour bar
+    gives the field's scale and the title the simulated time."""
     if field not in FIELDS:
         raise ValueError(f"--field must be one of {', '.join(FIELDS)}, got {field!r}")
     import matplotlib
@@ -94,28 +115,50 @@ def animate(run, out, field="u", fps=8, dpi=100) -> Path:
     mp4 = out.suffix.lower() == ".mp4"
     if mp4 and shutil.which("ffmpeg") is None:
         raise RuntimeError("an .mp4 needs ffmpeg on the path; write a .gif instead")
+    x, z = ds["x"].values, ds["z"].values
+    kind = ds["kind"].values[:, 0]
+    fluid = kind != 1 if field == "kind" else ~np.isin(kind, (1, 2, 5))   # not wall-like
     vals = ds[field].values.astype(float)
-    lo, hi = np.nanpercentile(vals, [1, 99]) if field != "kind" else (0, vals.max())
+    fv = vals[fluid]
+    lo, hi = np.nanpercentile(fv, [1, 99]) if field != "kind" else (0, vals.max())
     if field in ("u", "w"):
         lim = max(abs(lo), abs(hi)) or 1.0
         lo, hi = -lim, lim
-    x, z = ds["x"].values, ds["z"].values
-    fig, ax = plt.subplots(figsize=(10, 3))
-    sc = ax.scatter(x[:, 0], z[:, 0], c=vals[:, 0], s=1.5, cmap="coolwarm" if field in ("u", "w")
-                    else "viridis", vmin=lo, vmax=hi, linewidths=0)
+    xlim = tuple(xlim) if xlim else (float(np.nanmin(x)), float(np.nanmax(x)))
+    if not zlim:   # bed to a little above the highest water of any frame (walls end there)
+        z0, ztop = float(np.nanmin(z)), float(np.nanmax(z[kind == 0]))
+        zlim = (z0, min(float(np.nanmax(z)), ztop + 0.1 * (ztop - z0)))
+    zlim = tuple(zlim)
+    for name, (a, b) in (("xlim", xlim), ("zlim", zlim)):
+        if not b > a:
+            raise ValueError(f"--{name} must be two increasing numbers, got {a:g} {b:g}")
+    w_in, h_in, aw_in = frame_size(xlim, zlim)
+    cfg = json.loads(ds.attrs.get("scene_config_json", "{}"))
+    dp = (cfg.get("resolution") or {}).get("dp") or (xlim[1] - xlim[0]) / 200.0
+    size = (dp * aw_in * 72.0 / (xlim[1] - xlim[0])) ** 2   # marker area [pt^2], one dp wide
+    fig, ax = plt.subplots(figsize=(w_in, h_in), layout="constrained")
+    walls = None
+    if field != "kind" and (~fluid).any():
+        walls = ax.scatter(x[~fluid, 0], z[~fluid, 0], s=size, c="0.6", linewidths=0,
+                           marker="s")
+    sc = ax.scatter(x[fluid, 0], z[fluid, 0], c=vals[fluid, 0], s=size,
+                    cmap="coolwarm" if field in ("u", "w") else "viridis", vmin=lo, vmax=hi,
+                    linewidths=0)
     units = ds[field].attrs.get("units", "")
-    fig.colorbar(sc, ax=ax, label=f"{field} [{units}]" if units else field)
+    fig.colorbar(sc, ax=ax, label=f"{field} [{units}]" if units else field, shrink=0.9)
     ax.set_aspect("equal")
-    ax.set_xlim(np.nanmin(x), np.nanmax(x))
-    ax.set_ylim(np.nanmin(z), np.nanmax(z))
+    ax.set_xlim(*xlim)
+    ax.set_ylim(*zlim)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("z [m]")
     title = ax.set_title("")
-    name = ds.attrs.get("title", "SPH particles")
+    name = ds.attrs.get("scene", "SPH particles")
 
     def frame(i):
-        sc.set_offsets(np.column_stack([x[:, i], z[:, i]]))
-        sc.set_array(vals[:, i])
+        sc.set_offsets(np.column_stack([x[fluid, i], z[fluid, i]]))
+        sc.set_array(vals[fluid, i])
+        if walls is not None:
+            walls.set_offsets(np.column_stack([x[~fluid, i], z[~fluid, i]]))
         title.set_text(f"{name}, t = {float(ds['time'].values[i]):.2f} s")
         return sc, title
 

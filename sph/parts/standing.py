@@ -25,9 +25,9 @@ import math
 import numpy as np
 
 from .._numba import njit
-from ..config import ConfigError, Dict, Num
+from ..keys import ConfigError, Dict, Num
 from ..core import kinds
-from . import Part, register
+from .base import Part, register
 
 SCHEMA = Dict({
     "amplitude": Num(0.0117, 0.0, 1.0, lo_open=True,
