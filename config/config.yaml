@@ -226,11 +226,9 @@ scenes:
   standing_cfl02: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, term: time step, set: [physics.cfl=0.2]}
   standing_hydrostatic: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, term: particle order, set: [fluid.lattice=hydrostatic]}
   standing_kappa20: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, term: sound speed, set: [physics.kappa=20]}
-  # the budget at dp = 0.005 m: the terms that moved the decay most at 0.01 m
+  # the budget at dp = 0.005 m: the viscosity and the walls
   standing_alpha0_dp0005: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.005, term: viscosity, set: [physics.alpha=0]}
-  standing_delta02_dp0005: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.005, term: density diffusion, set: [physics.delta=0.2]}
   standing_two_wavelengths_dp0005: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.005, term: walls, set: [tank.length=2.76, parts.standing_wave.wavelength=1.38]}
-  standing_cfl02_dp0005: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.005, term: time step, set: [physics.cfl=0.2]}
 convergence:
   wave_alone: [wave_alone_dp002, wave_alone_dp015, wave_alone, wave_alone_dp0075]
   wave_following_current: [wave_following_current_dp002, wave_following_current_dp015, wave_following_current, wave_following_current_dp0075]

@@ -64,3 +64,25 @@ def test_export_without_snapshots_says_how_to_get_them(tmp_path, capsys):
     (tmp_path / "run").mkdir()
     assert main(["export", str(tmp_path / "run"), "--vtk", str(tmp_path / "v")]) != 0
     assert "--snapshot-every" in capsys.readouterr().err
+
+
+def test_a_frame_has_the_aspect_of_what_it_draws(snap_run, tmp_path):
+    """Still water in a 2 m x 0.4 m tank: the frame is wide and low, the region asked for
+    with --xlim / --zlim sets it instead."""
+    from PIL import Image
+
+    from sph.export import frame_size
+
+    w, h, aw = frame_size((0.0, 7.0), (0.0, 0.35))
+    assert w == pytest.approx(10.0) and (h - 1.0) / aw == pytest.approx(0.05)
+    w, h, aw = frame_size((0.0, 0.6), (0.0, 1.2))        # a tall tank: limited in height
+    assert h == pytest.approx(6.0) and (h - 1.0) / aw == pytest.approx(2.0)
+    wide, tall = tmp_path / "wide.gif", tmp_path / "tall.gif"
+    assert main(["animate", str(snap_run), "--out", str(wide), "--field", "p"]) == 0
+    assert main(["animate", str(snap_run), "--out", str(tall), "--field", "p",
+                 "--xlim", "0", "0.3", "--zlim", "0", "0.3"]) == 0
+    with Image.open(wide) as a, Image.open(tall) as b:
+        assert a.size[0] > 3 * a.size[1]
+        assert b.size[0] < 1.6 * b.size[1]
+    assert main(["animate", str(snap_run), "--out", str(tmp_path / "bad.gif"),
+                 "--xlim", "1", "0"]) != 0

@@ -15,9 +15,9 @@ walls (Lamb 1932, art. 348), 0 when inviscid.
   samples nearest the peaks (1 at the start; what is lost from it went into other motion).
 - The surface's projection: eta at the gauges fitted by B cos(kx) + C sin(kx) + mean at
   each sample; its peaks give the surface's decay, measured the same way.
-- Theory: sigma = 2 nu k^2 with nu = nu_laminar + alpha h c0 / 8, the artificial
-  viscosity's equivalent (Monaghan 2005, 2-D). The artificial term acts on approaching pairs
-  only, so this is an upper bound for it.
+- Theory: sigma = 2 nu k^2 with nu = alpha h c0 / 8, the artificial viscosity's laminar
+  equivalent in 2-D (Monaghan 2005, Rep. Prog. Phys. 68). The term acts on approaching
+  pairs only, so what it adds lies under this (tests/test_standing.py).
 """
 from __future__ import annotations
 
@@ -67,11 +67,10 @@ def surface_projection(ds, k):
 
 
 def scheme_viscosity(ds):
-    """nu [m^2/s]: the laminar viscosity of the scene plus alpha h c0 / 8."""
-    cfg = json.loads(ds.attrs["scene_config_json"])
-    ph = cfg["physics"]
-    nu = float(ph.get("nu", 0.0) or 0.0)
-    return nu + float(ph["alpha"]) * float(ds.attrs["h_m"]) * float(ds.attrs["c0_m_s"]) / 8.0
+    """nu [m^2/s] of the run's scheme: the artificial viscosity's equivalent alpha h c0 / 8
+    (the scheme has no laminar term)."""
+    ph = json.loads(ds.attrs["scene_config_json"])["physics"]
+    return float(ph["alpha"]) * float(ds.attrs["h_m"]) * float(ds.attrs["c0_m_s"]) / 8.0
 
 
 def standing_metrics(ds) -> dict:
