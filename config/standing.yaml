@@ -17,6 +17,7 @@ scenes:
   standing_h30: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, term: kernel, set: [physics.h_over_dp=3.0]}
   standing_noslip: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, term: walls, set: [physics.wall_viscosity=1]}
   standing_two_wavelengths: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, term: walls, set: [tank.length=2.76, parts.standing_wave.wavelength=1.38]}
+  standing_two_wavelengths_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, term: walls, set: [tank.length=2.76, parts.standing_wave.wavelength=1.38]}
   standing_cfl02: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, term: time step, set: [physics.cfl=0.2]}
   standing_hydrostatic: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, term: particle order, set: [fluid.lattice=hydrostatic]}
   standing_kappa20: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, term: sound speed, set: [physics.kappa=20]}

@@ -76,15 +76,29 @@ if len(sch) >= 2:
                      f"{', '.join(pct(e, 3) for e in ex)} % a period, observed order "
                      f"{p:.2f} (least squares of log excess on log dp).")
         lines.append("")
-walls = df[df.term.isin(["scheme", "walls"]) & (df.change.str.contains("tank.length")
-                                                 | (df.term == "scheme"))]
+walls = df[(df.term == "scheme") | ((df.term == "walls") & df.change.str.contains("tank.length"))]
+interior = []
 for dp, g in walls.groupby("dp_m"):
     if g.wavelengths.nunique() >= 2:
         A = np.stack([np.ones(len(g)), 1.0 / g.wavelengths.to_numpy(float)], axis=1)
-        (interior, wall), *_ = np.linalg.lstsq(A, g.decay_per_period.to_numpy(), rcond=None)
-        lines.append(f"Walls at dp = {dp:g} m, basins of {', '.join(str(n) for n in sorted(g.wavelengths))} "
-                     f"wavelengths: decay per period = {pct(interior, 3)} % (interior) + "
-                     f"{pct(wall, 3)} % / n (the two walls of a basin n wavelengths long).")
+        (d_in, d_wall), *_ = np.linalg.lstsq(A, g.decay_per_period.to_numpy(), rcond=None)
+        (t_in, t_wall), *_ = np.linalg.lstsq(A, g.period_error.to_numpy(), rcond=None)
+        theory = float(g.theory_decay_per_period.iloc[0])
+        interior.append((dp, d_in, theory))
+        lines.append(f"Walls at dp = {dp:g} m, basins of "
+                     f"{', '.join(str(n) for n in sorted(g.wavelengths))} wavelengths: decay per "
+                     f"period = {pct(d_in, 3)} % (interior) + {pct(d_wall, 3)} % / n (the walls "
+                     f"of a basin n wavelengths long); period − linear = {pct(t_in)} % + "
+                     f"{pct(t_wall)} % / n; theory {pct(theory, 3)} %.")
+        lines.append("")
+if len(interior) >= 2:
+    dps = np.array([d for d, _, _ in interior])
+    ex = np.array([i - t for _, i, t in interior])
+    if np.all(ex > 0):
+        p = np.polyfit(np.log(dps), np.log(ex), 1)[0]
+        lines.append(f"The interior's decay less theory against dp "
+                     f"({', '.join(f'{d:g}' for d in dps)} m): "
+                     f"{', '.join(pct(e, 3) for e in ex)} % a period, observed order {p:.2f}.")
         lines.append("")
 with open(snakemake.output.md, "w") as fh:  # noqa: F821
     fh.write("\n".join(lines))
@@ -106,20 +120,19 @@ ax.set_title("The scheme's standing wave: envelope against theory")
 ax.grid(alpha=0.3)
 ax.legend(fontsize=7)
 ax = axs[1]
-bud = df[df.term != "scheme"]
 labels, vals, cols = [], [], []
 colours = {d: c for d, c in zip(sorted(df.dp_m.unique(), reverse=True), ["C0", "C1", "C2", "C3"])}
 for dp, g in df.groupby("dp_m", sort=False):
     base = df[(df.term == "scheme") & (df.dp_m == dp)]
     for _, r in pd.concat([base, g[g.term != "scheme"]]).iterrows():
-        labels.append(f"{r.change} (dp {dp:g})")
+        labels.append(f"{r.run}: {r.term}")
         vals.append(100 * r.decay_per_period)
         cols.append(colours[dp])
 y = np.arange(len(labels))
 ax.barh(y, vals, color=cols)
-ax.set_yticks(y, labels, fontsize=6)
+ax.set_yticks(y, labels, fontsize=7)
 ax.invert_yaxis()
-ax.set_xlabel("decay per period [%] (SPH)")
+ax.set_xlabel("decay per period [%] (SPH); colour: dp")
 ax.set_title("The decay budget: one term at a time")
 ax.grid(alpha=0.3, axis="x")
 fig.tight_layout()
