@@ -477,7 +477,7 @@ def block_convergence(folder):
 
 # the time-step pairs: each scene at its own CFL, in the tier, and at CFL 0.2 (label, analysis
 # table, run in the tier, run at 0.2, whether the tier or the CFL publication holds that run)
-TIME_STEP_PAIRS = [("waves alone", "waves.csv", "wave_alone", "wave_alone_cfl02", "tier"),
+TIME_STEP_PAIRS = [("waves alone", "waves.csv", "wave_alone", "wave_alone_cfl02", "cfl"),
                    ("waves opposing the current", "waves.csv", "wave_opposing_current",
                     "wave_opposing_current_cfl02", "cfl"),
                    ("current alone", "currents.csv", "current_alone", "current_alone_cfl02", "cfl")]

@@ -44,7 +44,10 @@ for run, term, sets, p, sj in zip(snakemake.params.runs, snakemake.params.terms,
         "wall_s": s["wall_seconds"], "threads": s["threads"],
     })
     envs[run] = (envelope(ds), m, s["dp_m"], term)
-df = pd.DataFrame(rows).sort_values(["term", "dp_m", "run"], ascending=[True, False, True])
+df = pd.DataFrame(rows)
+df["_first"] = df.term != "scheme"   # the scheme's rows first, coarse to fine, then the budget's
+df = df.sort_values(["_first", "term", "dp_m", "run"], ascending=[True, True, False, True])
+df = df.drop(columns="_first")
 df.to_csv(snakemake.output.csv, index=False)  # noqa: F821
 
 sch = df[(df.term == "scheme")].sort_values("dp_m", ascending=False)
