@@ -11,8 +11,7 @@ from __future__ import annotations
 
 import json
 
-from .config import _with_parts
-from .keys import Bool, Dict, ListOf, Num, Str
+from .config import Bool, Dict, ListOf, Num, Str, _with_parts
 
 SCHEMA_ID = "https://sph-nwct.invalid/scene.schema.json"
 
