@@ -23,6 +23,7 @@ import numpy as np
 import xarray as xr
 
 from .analysis import open_dataset
+from .core import kinds
 
 FIELDS = ("u", "w", "rho", "p", "kind")
 
@@ -99,8 +100,8 @@ def animate(run, out, field="u", fps=8, dpi=100, xlim=None, zlim=None) -> Path:
 
     The frame has the aspect of the region drawn: the whole tank, walls included, or
     ``xlim`` / ``zlim`` (pairs, metres; by default the tank's width, and its height up to a
-    tenth above the highest water of any frame). Walls and paddle are grey (coloured too with
-    ``field = kind``), a particle is drawn about one spacing across, the colour bar
+    tenth above the highest water of any frame). Walls and paddle are grey (coloured with the
+    rest for ``field = kind``), a particle is drawn about one spacing across, the colour bar
     gives the field's scale and the title the simulated time."""
     if field not in FIELDS:
         raise ValueError(f"--field must be one of {', '.join(FIELDS)}, got {field!r}")
@@ -117,7 +118,10 @@ def animate(run, out, field="u", fps=8, dpi=100, xlim=None, zlim=None) -> Path:
         raise RuntimeError("an .mp4 needs ffmpeg on the path; write a .gif instead")
     x, z = ds["x"].values, ds["z"].values
     kind = ds["kind"].values[:, 0]
-    fluid = kind != 1 if field == "kind" else ~np.isin(kind, (1, 2, 5))   # not wall-like
+    # particles coloured by the field: all of them for kind, else the moving ones (walls,
+    # paddle and imposed-pressure walls are drawn grey)
+    fluid = (np.ones(kind.shape, bool) if field == "kind"
+             else ~np.isin(kind, (kinds.WALL, kinds.PADDLE, kinds.WALL_IMPOSED)))
     vals = ds[field].values.astype(float)
     fv = vals[fluid]
     lo, hi = np.nanpercentile(fv, [1, 99]) if field != "kind" else (0, vals.max())
@@ -126,7 +130,7 @@ def animate(run, out, field="u", fps=8, dpi=100, xlim=None, zlim=None) -> Path:
         lo, hi = -lim, lim
     xlim = tuple(xlim) if xlim else (float(np.nanmin(x)), float(np.nanmax(x)))
     if not zlim:   # bed to a little above the highest water of any frame (walls end there)
-        z0, ztop = float(np.nanmin(z)), float(np.nanmax(z[kind == 0]))
+        z0, ztop = float(np.nanmin(z)), float(np.nanmax(z[kind == kinds.FLUID]))
         zlim = (z0, min(float(np.nanmax(z)), ztop + 0.1 * (ztop - z0)))
     zlim = tuple(zlim)
     for name, (a, b) in (("xlim", xlim), ("zlim", zlim)):
@@ -138,7 +142,7 @@ def animate(run, out, field="u", fps=8, dpi=100, xlim=None, zlim=None) -> Path:
     size = (dp * aw_in * 72.0 / (xlim[1] - xlim[0])) ** 2   # marker area [pt^2], one dp wide
     fig, ax = plt.subplots(figsize=(w_in, h_in), layout="constrained")
     walls = None
-    if field != "kind" and (~fluid).any():
+    if (~fluid).any():
         walls = ax.scatter(x[~fluid, 0], z[~fluid, 0], s=size, c="0.6", linewidths=0,
                            marker="s")
     sc = ax.scatter(x[fluid, 0], z[fluid, 0], c=vals[fluid, 0], s=size,
