@@ -35,6 +35,11 @@ SCHEMA = Dict({
         "wall_viscosity": Num(1.0, 0.0, 1.0,
                               doc="factor on alpha between fluid and walls/paddle (1: DBC "
                                   "default, near no-slip; 0: free-slip walls)"),
+        "wall_boundary": Str("dynamic", choices=("dynamic", "extrapolated"),
+                             doc="wall and paddle pressure: dynamic (DBC: the walls' own "
+                                 "continuity and EOS) or extrapolated from the fluid with "
+                                 "the hydrostatic term (Adami et al. 2012; docs/method.md, "
+                                 "walls)"),
         "wall_reflection": Bool(True,
                                 doc="mirror a fluid particle that crossed a fixed wall's "
                                     "innermost layer back inside (counted in "

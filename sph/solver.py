@@ -31,6 +31,7 @@ from .core.integrator import kdk_step, reflect_at_walls, verlet_step
 from .core.kernel import alpha_d
 from .core.neighbours import CELLS_PER_SUPPORT, Grid, compute_cells, counting_sort, gather_int, gather_rows
 from .core.packing import concentration, interior_flags
+from .core.walls import extrapolate_wall_pressure
 from .core.rates import (column_chunks, compute_rates, compute_rates_sym, equation_of_state,
                          shepard_filter, step_bounds)
 from .parts import build_parts
@@ -109,6 +110,10 @@ class Simulation:
         self.sync_every = ph["shepard_every"] or ph["sync_every"]
         self.paddle_u = 0.0
         self.paddle_w = 0.0
+        # physics.wall_boundary = extrapolated: the walls' pressure from the fluid (core/walls.py),
+        # with the paddle's acceleration from its velocity over the last step
+        self.wall_extrapolated = ph["wall_boundary"] == "extrapolated"
+        self._paddle_prev = (0.0, 0.0)
         self.t = 0.0
         self.step = 0
         self.dt = 0.0
@@ -181,6 +186,18 @@ class Simulation:
     def eos(self):
         equation_of_state(self.S[4], self.k.rho0, self.k.c0, self.gz, self.p, self.cs, self.pr,
                           self.irho, self.hq)
+
+    def wall_pressure(self):
+        g, k, S = self.grid, self.k, self.S
+        if self.dt > 0:
+            pax = (self.paddle_u - self._paddle_prev[0]) / self.dt
+            paz = (self.paddle_w - self._paddle_prev[1]) / self.dt
+        else:
+            pax = paz = 0.0
+        self._paddle_prev = (self.paddle_u, self.paddle_w)
+        extrapolate_wall_pressure(S[0], S[1], S[4], self.p, self.kind, self.cell, g.cell_start,
+                                  g.nx, g.nz, k.h, self.alpha_d, k.rho0, k.c0, self.gx, self.gz,
+                                  pax, paz, self.cs, self.pr, self.irho, self.hq)
 
     def rates(self):
         g, k, S = self.grid, self.k, self.S
@@ -283,6 +300,8 @@ class Simulation:
         c0 = _time.perf_counter()
         for p in self.parts:
             p.before_forces(self, self.t)
+        if self.wall_extrapolated:
+            self.wall_pressure()
         c1 = _time.perf_counter()
         self.rates()
         c2 = _time.perf_counter()
