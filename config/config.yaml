@@ -221,6 +221,15 @@ scenes:
   standing_two_wavelengths: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, term: walls, set: [tank.length=2.76, parts.standing_wave.wavelength=1.38]}
   standing_two_wavelengths_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, term: walls, set: [tank.length=2.76, parts.standing_wave.wavelength=1.38]}
   standing_cfl02: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, term: time step, set: [physics.cfl=0.2]}
+  # the walls' pressure extrapolated from the fluid (Adami et al. 2012): its own rows at three
+  # spacings, its walls' share, and its viscosity term
+  standing_ext_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: extrapolated walls, set: [physics.wall_boundary=extrapolated]}
+  standing_ext: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: extrapolated walls, set: [physics.wall_boundary=extrapolated]}
+  standing_ext_dp0005: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.005, scheme: extrapolated walls, set: [physics.wall_boundary=extrapolated]}
+  standing_ext_two_wavelengths_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: extrapolated walls, term: walls, set: [physics.wall_boundary=extrapolated, tank.length=2.76, parts.standing_wave.wavelength=1.38]}
+  standing_ext_two_wavelengths: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: extrapolated walls, term: walls, set: [physics.wall_boundary=extrapolated, tank.length=2.76, parts.standing_wave.wavelength=1.38]}
+  standing_ext_alpha0: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: extrapolated walls, term: viscosity, set: [physics.wall_boundary=extrapolated, physics.alpha=0]}
+  standing_ext_alpha0_two_wavelengths: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: extrapolated walls, term: viscosity, set: [physics.wall_boundary=extrapolated, physics.alpha=0, tank.length=2.76, parts.standing_wave.wavelength=1.38]}
 convergence:
   wave_alone: [wave_alone_dp002, wave_alone_dp015, wave_alone, wave_alone_dp0075]
   wave_following_current: [wave_following_current_dp002, wave_following_current_dp015, wave_following_current, wave_following_current_dp0075]

@@ -107,6 +107,11 @@ SCHEMA = Dict({
                            "number density is rho0/m while their density is hydrostatic) "
                            "or hydrostatic (rows closer with depth, so that the number "
                            "density is rho/m: the kernel sum is 1 at every depth)"),
+        "jitter": Num(0.0, 0.0, 0.3,
+                      doc="random displacement of each fluid particle from its lattice "
+                          "site, in x and in z, uniform within +- jitter dp (0: none; a "
+                          "fixed seed, so runs repeat): a disordered start "
+                          "(docs/method.md, particles)"),
     }),
     "run": Dict({
         "t_end": Num(1.0, 0.0, 1.0e5, lo_open=True, doc="simulated time [s]"),

@@ -143,6 +143,13 @@ def build_fluid(cfg, k: Constants):
         x, z = hydrostatic_lattice(f["x0"], x1, f["depth"], k)
     else:
         x, z = lattice(f["x0"], x1, 0.0, f["depth"], k.dp)
+    if f["jitter"] > 0:
+        # a disordered start: each site moved within +- jitter dp, kept dp/4 off the walls
+        rng = np.random.default_rng(20170)
+        amp = f["jitter"] * k.dp
+        x = np.clip(x + rng.uniform(-amp, amp, x.size), f["x0"] + 0.25 * k.dp,
+                    x1 - 0.25 * k.dp)
+        z = np.maximum(z + rng.uniform(-amp, amp, z.size), 0.25 * k.dp)
     return make(x, z, kinds.FLUID, hydrostatic_density(z, f["depth"], k))
 
 

@@ -474,6 +474,9 @@ def load_checkpoint(path: Path):
     if not hasattr(sim, "packing"):  # written before the packing relaxation existed (off)
         sim.packing = False
         sim.packing_tau = sim.packing_surface_tau = 0.0
+    if not hasattr(sim, "wall_extrapolated"):  # written before physics.wall_boundary (dynamic)
+        sim.wall_extrapolated = False
+        sim._paddle_prev = (sim.paddle_u, sim.paddle_w)
     return sim, d["recorder"]
 
 

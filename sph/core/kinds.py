@@ -2,7 +2,8 @@
 
 Fluid particles carry the full WCSPH rates. Wall and paddle particles are dynamic boundary
 particles (DBC, Dalrymple and Knio 2001): they obey continuity and the EOS, their motion is
-prescribed. Buffer particles of the current generator have imposed velocity and pressure.
+prescribed; with physics.wall_boundary = extrapolated their pressure comes from the fluid
+instead (core/walls.py). Buffer particles of the current generator have imposed velocity and pressure.
 """
 FLUID = 0
 WALL = 1

@@ -166,6 +166,7 @@ rule table_standing:
         runs=runs_of("standing"),
         terms=[config["scenes"][r].get("term", "scheme") for r in runs_of("standing")],
         sets=[config["scenes"][r].get("set", []) for r in runs_of("standing")],
+        schemes=[config["scenes"][r].get("scheme", "the scene's") for r in runs_of("standing")],
     conda:
         "../envs/sph.yaml"
     script:
