@@ -230,6 +230,11 @@ scenes:
   standing_ext_two_wavelengths: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: extrapolated walls, term: walls, set: [physics.wall_boundary=extrapolated, tank.length=2.76, parts.standing_wave.wavelength=1.38]}
   standing_ext_alpha0: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: extrapolated walls, term: viscosity, set: [physics.wall_boundary=extrapolated, physics.alpha=0]}
   standing_ext_alpha0_two_wavelengths: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: extrapolated walls, term: viscosity, set: [physics.wall_boundary=extrapolated, physics.alpha=0, tank.length=2.76, parts.standing_wave.wavelength=1.38]}
+  # the particle order: a start disordered by +- 0.2 dp, and the same with particle shifting
+  standing_jitter02: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, term: particle order, set: [fluid.jitter=0.2]}
+  standing_ext_jitter02_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: extrapolated walls, term: particle order, set: [physics.wall_boundary=extrapolated, fluid.jitter=0.2]}
+  standing_ext_jitter02: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: extrapolated walls, term: particle order, set: [physics.wall_boundary=extrapolated, fluid.jitter=0.2]}
+  standing_ext_jitter02_shifting: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: extrapolated walls, term: particle order and shifting, set: [physics.wall_boundary=extrapolated, fluid.jitter=0.2, physics.shifting=0.05]}
 convergence:
   wave_alone: [wave_alone_dp002, wave_alone_dp015, wave_alone, wave_alone_dp0075]
   wave_following_current: [wave_following_current_dp002, wave_following_current_dp015, wave_following_current, wave_following_current_dp0075]

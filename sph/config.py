@@ -40,6 +40,11 @@ SCHEMA = Dict({
                                  "continuity and EOS) or extrapolated from the fluid with "
                                  "the hydrostatic term (Adami et al. 2012; docs/method.md, "
                                  "walls)"),
+        "shifting": Num(0.0, 0.0, 1.0,
+                        doc="particle shifting coefficient A: each step dr = -A h^2 grad C, "
+                            "the normal part taken out near the free surface, u and rho "
+                            "carried by a Taylor step (0: off; Lind et al. 2012; "
+                            "docs/method.md, particle shifting)"),
         "wall_reflection": Bool(True,
                                 doc="mirror a fluid particle that crossed a fixed wall's "
                                     "innermost layer back inside (counted in "

@@ -2,9 +2,9 @@
 
 Each step, in this fixed order:
   1. sort particles by cell (all per-particle arrays permuted, cell list rebuilt);
-  2. every ``shepard_every`` steps (if on): Shepard density filter (and, with the Verlet
-     integrator, an Euler step);
-  3. equation of state;
+  2. particle shifting (if on); every ``shepard_every`` steps (if on): Shepard density
+     filter (and, with the Verlet integrator, an Euler step);
+  3. equation of state; with extrapolated walls, the walls' pressure from the fluid;
   4. probes, when a sample is due (the state at time t);
   5. parts' ``before_forces`` (impose paddle / buffer kinematics);
   6. the fused rate pass; parts' ``add_forces`` (sponge);
@@ -31,6 +31,7 @@ from .core.integrator import kdk_step, reflect_at_walls, verlet_step
 from .core.kernel import alpha_d
 from .core.neighbours import CELLS_PER_SUPPORT, Grid, compute_cells, counting_sort, gather_int, gather_rows
 from .core.packing import concentration, interior_flags
+from .core.shifting import apply_shift, shift_sums
 from .core.walls import extrapolate_wall_pressure
 from .core.rates import (column_chunks, compute_rates, compute_rates_sym, equation_of_state,
                          shepard_filter, step_bounds)
@@ -110,10 +111,15 @@ class Simulation:
         self.sync_every = ph["shepard_every"] or ph["sync_every"]
         self.paddle_u = 0.0
         self.paddle_w = 0.0
-        # physics.wall_boundary = extrapolated: the walls' pressure from the fluid (core/walls.py),
-        # with the paddle's acceleration from its velocity over the last step
+        # physics.wall_boundary = extrapolated: the walls' pressure from the fluid (core/walls.py)
+        # after each EOS, so that the probes, the snapshots and the pair pass all see it; the
+        # paddle's acceleration from its velocity over the last two steps
         self.wall_extrapolated = ph["wall_boundary"] == "extrapolated"
         self._paddle_prev = (0.0, 0.0)
+        # physics.shifting: particle shifting each step (core/shifting.py)
+        self.shifting = float(ph["shifting"])
+        self._shift_sums = np.zeros((n, 9)) if self.shifting > 0 else None
+        self._shift = np.zeros((n, 2)) if self.shifting > 0 else None
         self.t = 0.0
         self.step = 0
         self.dt = 0.0
@@ -232,6 +238,8 @@ class Simulation:
                 self.relax_packing(self._packing_dt)
                 self._packing_dt = 0.0
                 euler = True
+        if self.shifting > 0 and self.step > 0:
+            self.shift()
         if self.shepard_every and self.step > 0 and self.step % self.shepard_every == 0:
             g, k = self.grid, self.k
             shepard_filter(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz,
@@ -243,7 +251,18 @@ class Simulation:
         elif self.step % self.sync_every == 0:
             euler = True
         self.eos()
+        if self.wall_extrapolated:
+            self.wall_pressure()
         return euler
+
+    def shift(self):
+        """Particle shifting (core/shifting.py), on the sorted state before the EOS."""
+        S, g, k = self.S, self.grid, self.k
+        shift_sums(S[0], S[1], S[2], S[3], S[4], self.kind, self.cell, g.cell_start, g.nx,
+                   g.nz, k.h, k.mass, self.alpha_d, self._shift_sums)
+        apply_shift(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], self.kind, self.cell,
+                    g.cell_start, g.nx, g.nz, k.h, k.dp, self.shifting, self._shift_sums,
+                    self._shift)
 
     def relax_packing(self, elapsed):
         """Packing relaxation over the last ``elapsed`` seconds (sph/core/packing.py).
@@ -300,8 +319,6 @@ class Simulation:
         c0 = _time.perf_counter()
         for p in self.parts:
             p.before_forces(self, self.t)
-        if self.wall_extrapolated:
-            self.wall_pressure()
         c1 = _time.perf_counter()
         self.rates()
         c2 = _time.perf_counter()
@@ -477,6 +494,9 @@ def load_checkpoint(path: Path):
     if not hasattr(sim, "wall_extrapolated"):  # written before physics.wall_boundary (dynamic)
         sim.wall_extrapolated = False
         sim._paddle_prev = (sim.paddle_u, sim.paddle_w)
+    if not hasattr(sim, "shifting"):  # written before physics.shifting (off)
+        sim.shifting = 0.0
+        sim._shift_sums = sim._shift = None
     return sim, d["recorder"]
 
 

@@ -11,7 +11,8 @@ with no fluid neighbour gets p = 0, rho = rho0. The pair pass then reads the wal
 as it reads a fluid particle's: the wall carries the pressure the fluid would have there, so
 a fluid particle next to it sees a full, nearly linear pressure field instead of the dynamic
 boundary's, whose density has to be compressed by the approaching fluid before it pushes
-back. Walls of kind WALL_IMPOSED keep their imposed pressure.
+back. Walls of kind WALL_IMPOSED keep their imposed pressure. It runs after each step's EOS
+(sph/solver.py), so the probes and snapshots see the walls' state that the pair pass uses.
 """
 from __future__ import annotations
 

@@ -79,7 +79,7 @@ for _, r in df.iterrows():
 lines.append("")
 for scheme in order:
     own = df[(df.scheme == scheme) & (df.term == "scheme")].sort_values("dp_m", ascending=False)
-    name = "The scene's scheme" if scheme == SCENE_SCHEME else f"The scheme {scheme}"
+    name = "The scene's scheme" if scheme == SCENE_SCHEME else f"The scheme with {scheme}"
     own1 = own[own.wavelengths == 1]
     if len(own1) >= 2:
         ex = (own1.decay_per_period - own1.theory_decay_per_period).to_numpy()

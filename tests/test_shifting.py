@@ -1,0 +1,87 @@
+"""Particle shifting (physics.shifting; sph/core/shifting.py) and the disordered start
+(fluid.jitter): the shift evens the particles out, leaves the free surface where it is, and
+carries the density along with the particle."""
+import numpy as np
+import pytest
+
+from sph.config import load_scene
+from sph.core import kinds
+from sph.scene import hydrostatic_density
+from sph.solver import Simulation
+
+SCENE = "config/scenes/still_water.yaml"
+
+
+def _sim(*sets):
+    sim = Simulation(load_scene(SCENE, ["resolution.dp=0.02", *sets]))
+    sim.sort()
+    return sim
+
+
+def _interior_c_spread(sim):
+    sim._shift_sums[:] = 0.0
+    from sph.core.shifting import shift_sums
+    g, k, S = sim.grid, sim.k, sim.S
+    shift_sums(S[0], S[1], S[2], S[3], S[4], sim.kind, sim.cell, g.cell_start, g.nx, g.nz,
+               k.h, k.mass, sim.alpha_d, sim._shift_sums)
+    fl = sim.kind == kinds.FLUID
+    deep = fl & (S[1] < k.depth - 3 * k.h) & (S[1] > 3 * k.h) & (S[0] > 3 * k.h) & (
+        S[0] < sim.cfg["tank"]["length"] - 3 * k.h)
+    return np.std(sim._shift_sums[deep, 0])
+
+
+def test_the_jitter_moves_each_site_within_its_bound_and_repeats():
+    a = _sim("fluid.jitter=0.2")
+    b = _sim("fluid.jitter=0.2")
+    c = _sim()
+    for s in (a, b, c):  # back to the start's order
+        o = np.argsort(s.pid)
+        s.S[:] = s.S[:, o]
+        s.kind[:] = s.kind[o]
+    fl = c.kind == kinds.FLUID
+    d = np.abs(a.S[:2, fl] - c.S[:2, fl])
+    assert np.array_equal(a.S, b.S)
+    assert d.max() <= 0.2 * 0.02 + 1e-12 and d.mean() > 0.05 * 0.02
+    # the density is the hydrostatic one at the particle's new depth
+    assert np.allclose(a.S[4, fl], hydrostatic_density(a.S[1, fl], a.k.depth, a.k), rtol=1e-12)
+
+
+def test_shifting_evens_out_a_disordered_start_and_keeps_the_surface():
+    sim = _sim("fluid.jitter=0.2", "physics.shifting=0.05")
+    spread0 = _interior_c_spread(sim)
+    fl = sim.kind == kinds.FLUID
+    top = fl & (sim.S[1] > sim.k.depth - 0.5 * sim.k.dp)
+    z_top0 = sim.S[1][top].mean()
+    pid_top = set(sim.pid[top])
+    z_start = np.empty(sim.n)
+    z_start[sim.pid] = sim.S[1]
+    for _ in range(40):
+        sim.sort()
+        sim.shift()
+    spread = _interior_c_spread(sim)
+    assert spread < 0.5 * spread0, (spread, spread0)
+    fl = sim.kind == kinds.FLUID
+    top = fl & np.isin(sim.pid, list(pid_top))
+    # the surface row keeps its mean height: its normal shift is taken out
+    assert abs(sim.S[1][top].mean() - z_top0) < 0.02 * sim.k.dp
+    # the Taylor step carries the hydrostatic density with the particle (deep fluid, where
+    # the density's gradient is the hydrostatic one)
+    deep = fl & (sim.S[1] < sim.k.depth - 3 * sim.k.h)
+    want = hydrostatic_density(sim.S[1][deep], sim.k.depth, sim.k)
+    before = hydrostatic_density(z_start[sim.pid[deep]], sim.k.depth, sim.k)
+    err = np.median(np.abs(sim.S[4][deep] - want))
+    kept = np.median(np.abs(before - want))  # the error had the density stayed behind
+    assert kept > 0 and err < 0.3 * kept, (err, kept)
+    assert np.all(sim.S[2][fl] == 0.0) and np.all(sim.S[3][fl] == 0.0)
+
+
+def test_shifting_is_off_by_default():
+    sim = _sim("fluid.jitter=0.2")
+    assert sim.shifting == 0.0 and sim._shift_sums is None
+
+
+@pytest.mark.parametrize("key, value", [("physics.shifting", "1.5"), ("fluid.jitter", "0.4")])
+def test_out_of_range_values_are_refused(key, value):
+    from sph.config import ConfigError
+    with pytest.raises(ConfigError, match=key.split(".")[1]):
+        load_scene(SCENE, [f"{key}={value}"])
