@@ -120,10 +120,10 @@ def time_reference(sim, steps: int) -> float:
     return time.perf_counter() - t0
 
 
-def _scene_config(a, pair_pass):
-    """A scene file at ``a.dp`` with the given pair pass: the same particles for both."""
+def _scene_config(a, pair_pass, sets=()):
+    """A scene file at ``a.dp`` with the given pair pass and ``--scheme`` overrides."""
     from .config import load_scene
-    return load_scene(a.scene, [f"physics.pair_pass={pair_pass}"],
+    return load_scene(a.scene, [f"physics.pair_pass={pair_pass}", *sets],
                       **{"resolution.dp": a.dp, "run.progress_every": 0.0})
 
 
@@ -219,17 +219,26 @@ def main(a) -> int:
             sim = Simulation(tank_config(n, a.h_over_dp))
         time_steps(sim, 5)  # compile and settle
         time_reference(sim, 2)
+        sim_s = None
+        schemes = getattr(a, "scheme", None) or []
+        if schemes:
+            if not a.scene:
+                raise SystemExit("bench --scheme needs --scene")
+            sim_s = Simulation(_scene_config(a, "symmetric", schemes))
+            time_steps(sim_s, 5)
         sim_g = None
         if a.gather:
             sim_g = Simulation(_scene_config(a, "gather") if a.scene
                                else tank_config(n, a.h_over_dp, pair_pass="gather"))
             time_steps(sim_g, 5)
-        walls, refs, gath = [], [], []
+        walls, refs, gath, sch = [], [], [], []
         for _ in range(a.repeats):  # interleaved, so that all see the same machine load
             walls.append(time_steps(sim, a.steps))
             refs.append(time_reference(sim, a.steps))
             if sim_g is not None:
                 gath.append(time_steps(sim_g, a.steps))
+            if sim_s is not None:
+                sch.append(time_steps(sim_s, a.steps))
         wall = statistics.median(walls)
         rate = sim.n * a.steps / wall
         ref_rate = sim.n * a.steps / statistics.median(refs)
@@ -247,6 +256,15 @@ def main(a) -> int:
                         "speedup_over_gather": rate / g_rate})
             extra = f" {g_rate / 1e6:>11.3f} {rate / g_rate:>8.2f}"
             del sim_g
+        if sim_s is not None:
+            s_wall = statistics.median(sch)
+            row.update({"scheme": list(schemes), "scheme_wall_s_median": s_wall,
+                        "scheme_wall_s_all": sch, "scheme_step_ratio": s_wall / wall,
+                        "scheme_dt_s": sim_s.dt,
+                        "scheme_wall_s_per_simulated_s": s_wall / a.steps / sim_s.dt})
+            extra += (f"   {' '.join(schemes)}: {s_wall / wall:.2f} times the step, "
+                      f"{s_wall / a.steps / sim_s.dt:.1f} wall s per simulated s")
+            del sim_s
         if a.scene:
             row.update({"scene": a.scene, "dp": a.dp, "h_over_dp": sim.k.h / sim.k.dp,
                         "dt_s": sim.dt,

@@ -202,6 +202,10 @@ def parser() -> argparse.ArgumentParser:
     b.add_argument("--gather", action="store_true",
                    help="also time the engine with physics.pair_pass = gather (each pair "
                         "twice) on the same tank, interleaved, and print the speed-up")
+    b.add_argument("--scheme", action="append", default=[], metavar="KEY=VALUE",
+                   help="with --scene: also time the scene with these overrides (repeat for "
+                        "several), interleaved with the scene's own scheme, and print the "
+                        "ratio of their step times")
     b.add_argument("--against", metavar="CHECKOUT",
                    help="with --scene: time this tree's engine and the one in another "
                         "checkout (e.g. a git worktree of the last release) back to back, "
