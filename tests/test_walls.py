@@ -86,7 +86,9 @@ def test_the_wall_carries_the_hydrostatic_pressure_of_still_water():
     p_hyd = k.rho0 * 9.81 * (k.depth - z[wet])
     err = np.abs(sim.p[wet] - p_hyd) / (k.rho0 * 9.81 * k.depth)
     assert wet.sum() > 100
-    assert err.max() < 0.01, err.max()
+    # 0.19 % of rho0 g d at most at dp = 0.02 m: the Tait density's variation with depth,
+    # which makes the neighbours' rho_f g (z_f - z_w) differ slightly from rho0 g (z_f - z_w)
+    assert err.max() < 0.005, err.max()
     dry = wall & (z > k.depth + 2.5 * k.h)
     assert np.all(sim.p[dry] == 0.0) and np.all(sim.S[4][dry] == k.rho0)
     far = wall & ~near
