@@ -193,6 +193,14 @@ def against(a) -> int:
 
 
 def main(a) -> int:
+    schemes = list(getattr(a, "scheme", None) or [])
+    if schemes:   # bad input is refused before anything is built or compiled
+        if not a.scene:
+            raise SystemExit("bench --scheme needs --scene")
+        if getattr(a, "against", None):
+            raise SystemExit("bench --scheme and --against do not combine: --against times "
+                             "the scene's own scheme in two trees")
+        _scene_config(a, "symmetric", schemes)   # a bad KEY=VALUE fails here, naming the key
     if getattr(a, "against", None):
         if not a.scene:
             raise SystemExit("bench --against needs --scene")
@@ -220,10 +228,7 @@ def main(a) -> int:
         time_steps(sim, 5)  # compile and settle
         time_reference(sim, 2)
         sim_s = None
-        schemes = getattr(a, "scheme", None) or []
         if schemes:
-            if not a.scene:
-                raise SystemExit("bench --scheme needs --scene")
             sim_s = Simulation(_scene_config(a, "symmetric", schemes))
             time_steps(sim_s, 5)
         sim_g = None

@@ -26,3 +26,18 @@ def test_bench_scheme_needs_a_scene():
     with pytest.raises(SystemExit, match="--scheme needs --scene"):
         main(["bench", "--particles", "2000", "--steps", "1", "--repeats", "1",
               "--scheme", "physics.shifting=0.05"])
+
+
+def test_bench_refuses_a_bad_scheme_before_building(monkeypatch, capsys):
+    import sph.solver
+
+    def no_build(*args, **kwargs):
+        raise AssertionError("a Simulation was built before the bad --scheme was refused")
+    monkeypatch.setattr(sph.solver, "Simulation", no_build)
+    rc = main(["bench", "--scene", "config/scenes/standing_wave.yaml", "--dp", "0.0345",
+               "--steps", "1", "--repeats", "1", "--scheme", "physics.shifting=-1"])
+    assert rc != 0
+    assert "physics.shifting = -1.0 is out of range" in capsys.readouterr().err
+    with pytest.raises(SystemExit, match="do not combine"):
+        main(["bench", "--scene", "config/scenes/standing_wave.yaml", "--against", ".",
+              "--scheme", "physics.shifting=0.05"])
