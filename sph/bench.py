@@ -194,13 +194,14 @@ def against(a) -> int:
 
 def main(a) -> int:
     schemes = list(getattr(a, "scheme", None) or [])
+    scheme_cfg = None
     if schemes:   # bad input is refused before anything is built or compiled
         if not a.scene:
             raise SystemExit("bench --scheme needs --scene")
         if getattr(a, "against", None):
             raise SystemExit("bench --scheme and --against do not combine: --against times "
                              "the scene's own scheme in two trees")
-        _scene_config(a, "symmetric", schemes)   # a bad KEY=VALUE fails here, naming the key
+        scheme_cfg = _scene_config(a, "symmetric", schemes)   # a bad KEY=VALUE fails here
     if getattr(a, "against", None):
         if not a.scene:
             raise SystemExit("bench --against needs --scene")
@@ -228,8 +229,8 @@ def main(a) -> int:
         time_steps(sim, 5)  # compile and settle
         time_reference(sim, 2)
         sim_s = None
-        if schemes:
-            sim_s = Simulation(_scene_config(a, "symmetric", schemes))
+        if scheme_cfg is not None:
+            sim_s = Simulation(scheme_cfg)
             time_steps(sim_s, 5)
         sim_g = None
         if a.gather:
