@@ -15,8 +15,9 @@ def _cmd_run(a) -> int:
     threads = set_threads(a.threads)
     cfg = load_scene(a.scene, a.set, **{"resolution.dp": a.dp, "run.t_end": a.t_end,
                                         "run.snapshot_every": a.snapshot_every})
+    make_sim = backend_class(getattr(a, "backend", "cpu"), cfg)   # refused before any output
     from .output import RUN_SOURCE_HASH, write_all
-    from .solver import CHECKPOINT, Recorder, Simulation, run
+    from .solver import CHECKPOINT, Recorder, run
     out = Path(a.out)
     ck = out / CHECKPOINT
     ck_engine = out / CHECKPOINT_ENGINE
@@ -33,6 +34,7 @@ def _cmd_run(a) -> int:
             ck.unlink()
         else:
             sim, rec = loaded
+            sim = on_backend(sim, make_sim)
             sim.cfg["run"]["t_end"] = r["t_end"]
             print(f"[sph] resuming {cfg['name']} from t = {sim.t:.6g} s (step {sim.step}) "
                   f"in {ck}", file=sys.stderr, flush=True)
@@ -40,11 +42,13 @@ def _cmd_run(a) -> int:
         print(f"[sph] --resume: no checkpoint in {out}, starting at t = 0",
               file=sys.stderr, flush=True)
     if sim is None:
-        sim = Simulation(cfg)
+        sim = make_sim(cfg)
         rec = Recorder(sim, r["t_end"], r["probe_every"], r["snapshot_every"])
     print(f"[sph] scene {cfg['name']}: {sim.n} particles {sim.n_start}, dp = {sim.k.dp:g} m, "
           f"h = {sim.k.h:.4g} m, c0 = {sim.k.c0:.4g} m/s, t_end = {r['t_end']:g} s, "
-          f"{threads} thread(s)", file=sys.stderr, flush=True)
+          f"{threads} thread(s), backend {sim.backend}"
+          + (f", precision {sim.precision}" if sim.precision != "float64" else ""),
+          file=sys.stderr, flush=True)
     every = r["checkpoint_every"] if a.checkpoint_every is None else a.checkpoint_every
     if every > 0:
         out.mkdir(parents=True, exist_ok=True)
@@ -68,6 +72,38 @@ def _cmd_run(a) -> int:
           f"{sim.n * sim.step / sim.wall_seconds / 1e6:.2f} M particle-steps/s -> {a.out}",
           file=sys.stderr, flush=True)
     return 0
+
+
+def backend_class(backend: str, cfg: dict):
+    """The Simulation class of ``--backend``, after the checks that refuse it before any
+    output is written: the cuda extra installed, a device (or the simulator), and no scene
+    key the cuda backend does not run."""
+    from .solver import Simulation
+    if backend == "cpu":
+        return Simulation
+    from .gpu import BackendError, require
+    try:
+        require()
+    except BackendError as e:
+        raise ConfigError(str(e)) from None
+    from .gpu.backend import UNSUPPORTED, CudaSimulation, unsupported
+    bad = unsupported(cfg)
+    if bad:
+        raise ConfigError("--backend cuda does not run " + ", ".join(
+            f"{k} ({UNSUPPORTED[k]})" for k in bad) + ": run this scene with --backend cpu")
+    return CudaSimulation
+
+
+def on_backend(sim, make_sim):
+    """A checkpoint's simulation moved to the backend of ``make_sim``: a checkpoint holds
+    the host state, whichever backend wrote it."""
+    if type(sim) is make_sim:
+        if hasattr(sim, "to_device"):
+            sim.adopt()
+        return sim
+    if make_sim.backend == "cpu":
+        return sim.as_cpu()
+    return make_sim.from_cpu(sim)
 
 
 def profile_table(sim) -> str:
@@ -173,6 +209,9 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--snapshot-every", type=float,
                    help="particle snapshot interval [s] (run.snapshot_every)")
     r.add_argument("--threads", type=int, help="Numba threads")
+    r.add_argument("--backend", choices=("cpu", "cuda"), default="cpu",
+                   help="cpu (default: Numba's threads) or cuda (a GPU; needs the cuda extra, "
+                        'pip install -e ".[cuda]"; docs/method.md, backends)')
     r.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scene key, e.g. --set physics.alpha=0.02")
     r.add_argument("--profile", action="store_true",

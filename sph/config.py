@@ -60,6 +60,10 @@ SCHEMA = Dict({
                          doc="pair loop of the rates: symmetric (each pair once, terms to "
                              "both particles) or gather (each particle sums its own "
                              "neighbours, each pair twice); equal up to rounding"),
+        "precision": Str("float64", choices=("float64", "mixed"),
+                         doc="float64, or mixed: the pair pass's arithmetic in float32, "
+                             "positions, time and the sums in float64 (docs/method.md, "
+                             "precision; docs/notes/gpu.md)"),
         "rho0": Num(1000.0, 500.0, 2000.0, doc="reference density [kg/m^3]"),
         "g": Num(9.81, 0.0, 50.0, doc="gravity [m/s^2]"),
         "cfl": Num(0.2, 0.0, 0.5, lo_open=True,

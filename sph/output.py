@@ -44,18 +44,30 @@ def _not_engine(rel: str) -> bool:
     return rel.startswith("analysis/") or rel in NOT_ENGINE
 
 
-def source_hash(root=None) -> str:
+def _not_cpu_engine(rel: str) -> bool:
+    return _not_engine(rel) or rel.startswith("gpu/")
+
+
+def source_hash(root=None, backend: str = "cpu") -> str:
     """The engine hash: the code (not the comments) of the .py files that decide a
     simulation's result, so the workflow reruns the simulations when it changes. That is
     everything in ``sph/`` except the analysis (``sph/analysis/``, rerun through its own
-    rules) and the modules of ``NOT_ENGINE``."""
-    return code_digest(_not_engine, root)
+    rules) and the modules of ``NOT_ENGINE``; for the CPU backend also except the cuda
+    backend's own modules (``sph/gpu/``: its kernels' launches, which a CPU run never
+    executes; the physics both run is ``sph/core/physics.py``, in both hashes)."""
+    return code_digest(_not_cpu_engine if backend == "cpu" else _not_engine, root)
 
 
 # taken when the package is imported, at the start of a run: the code that runs is the code
 # loaded then, whatever is edited in sph/ before the run ends (a 72-min run's summary.json
 # once carried the hash of sources edited while it ran)
 RUN_SOURCE_HASH = source_hash()
+RUN_SOURCE_HASH_CUDA = source_hash(backend="cuda")
+
+
+def run_hash(sim) -> str:
+    """The engine hash of the backend ``sim`` runs on."""
+    return RUN_SOURCE_HASH_CUDA if getattr(sim, "backend", "cpu") == "cuda" else RUN_SOURCE_HASH
 
 
 # CF asks a time coordinate for units "<unit> since <date>": time zero is the start of the
@@ -89,12 +101,14 @@ def atomic_json(obj, path: Path):
 def provenance(sim, threads) -> dict:
     return {
         "history": f"written by python -m sph run (sph {__version__}, engine "
-                   f"{RUN_SOURCE_HASH}), scene {sim.cfg['name']}",
+                   f"{run_hash(sim)}), scene {sim.cfg['name']}",
         "scene": sim.cfg["name"],
         "scene_config_json": json.dumps(sim.cfg, sort_keys=True),
         "run_id": sim.run_id,
         "sph_version": __version__,
-        "sph_source_hash": RUN_SOURCE_HASH,
+        "sph_source_hash": run_hash(sim),
+        "backend": getattr(sim, "backend", "cpu"),
+        "precision": getattr(sim, "precision", "float64"),
         "numba_version": numba.__version__,
         "numba_threads": int(threads),
         "wall_seconds": float(sim.wall_seconds),
@@ -220,7 +234,9 @@ def summary(sim, threads) -> dict:
         "h_m": sim.k.h,
         "c0_m_s": sim.k.c0,
         "sph_version": __version__,
-        "sph_source_hash": RUN_SOURCE_HASH,
+        "sph_source_hash": run_hash(sim),
+        "backend": getattr(sim, "backend", "cpu"),
+        "precision": getattr(sim, "precision", "float64"),
     }
 
 

@@ -16,89 +16,18 @@ import math
 
 import numpy as np
 
-from ._numba import njit, njit_parallel, prange
-from .core.kernel import wendland_w
-from .core.neighbours import cell_window, column_slice, point_cell
+from ._numba import njit
+from .core.cpu import F64
 
 _FLUID = 0
 
 
-@njit(inline="always")
-def _fraction(px, pz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz, h, mass,
-              alpha_d):
-    xa, xb, za, zb = cell_window(point_cell(px, pz, x0, z0, inv_s, nx, nz), nx, nz)
-    r2max = 4.0 * h * h
-    s = 0.0
-    for rx in range(xa, xb + 1):
-        j0, j1 = column_slice(cell_start, rx, za, zb, nz)
-        for j in range(j0, j1):
-            if kind[j] != _FLUID:
-                continue
-            dx = px - x[j]
-            dz = pz - z[j]
-            r2 = dx * dx + dz * dz
-            if r2 < r2max:
-                s += mass / rho[j] * wendland_w(math.sqrt(r2) / h, alpha_d)
-    return s
-
-
-@njit_parallel
-def sample_gauges(gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz,
-                  h, mass, alpha_d, out):
-    """Free-surface height z_s [m] at each gauge x (NaN if dry)."""
-    for g in prange(gx.shape[0]):
-        prev = _fraction(gx[g], ztop, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz,
-                         h, mass, alpha_d)
-        zs = math.nan
-        zc = ztop
-        while zc > zbot:
-            zn = zc - dz
-            fn = _fraction(gx[g], zn, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz,
-                           h, mass, alpha_d)
-            if fn >= 0.5:
-                if prev >= 0.5:
-                    zs = zc
-                else:
-                    zs = zn + dz * (fn - 0.5) / (fn - prev)
-                break
-            prev = fn
-            zc = zn
-        out[g] = zs
-
-
-@njit_parallel
-def sample_points(px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, nx, nz,
-                  h, mass, alpha_d, out_u, out_w, out_p):
-    """Shepard-interpolated u, w [m/s] and p [Pa] at each probe (NaN if not under water)."""
-    r2max = 4.0 * h * h
-    for k in prange(px.shape[0]):
-        xa, xb, za, zb = cell_window(point_cell(px[k], pz[k], x0, z0, inv_s, nx, nz), nx, nz)
-        su = 0.0
-        sw = 0.0
-        sp = 0.0
-        s = 0.0
-        for rx in range(xa, xb + 1):
-            j0, j1 = column_slice(cell_start, rx, za, zb, nz)
-            for j in range(j0, j1):
-                if kind[j] != _FLUID:
-                    continue
-                dx = px[k] - x[j]
-                dz = pz[k] - z[j]
-                r2 = dx * dx + dz * dz
-                if r2 < r2max:
-                    wv = mass / rho[j] * wendland_w(math.sqrt(r2) / h, alpha_d)
-                    s += wv
-                    su += wv * u[j]
-                    sw += wv * w[j]
-                    sp += wv * p[j]
-        if s < 0.5:
-            out_u[k] = math.nan
-            out_w[k] = math.nan
-            out_p[k] = math.nan
-        else:
-            out_u[k] = su / s
-            out_w[k] = sw / s
-            out_p[k] = sp / s
+# the CPU loops over the one source's gauge_at and point_at (sph/core/physics.py):
+# sample_gauges: free-surface height z_s [m] at each gauge x (NaN if dry);
+# sample_points: Shepard-interpolated u, w [m/s] and p [Pa] at each probe (NaN if not
+# under water)
+sample_gauges = F64.sample_gauges
+sample_points = F64.sample_points
 
 
 @njit

@@ -32,9 +32,9 @@ from .core.kernel import alpha_d
 from .core.neighbours import CELLS_PER_SUPPORT, Grid, compute_cells, counting_sort, gather_int, gather_rows
 from .core.packing import concentration, interior_flags
 from .core.shifting import apply_shift, shift_sums
+from .core.cpu import F64
 from .core.walls import extrapolate_wall_pressure
-from .core.rates import (column_chunks, compute_rates, compute_rates_sym, equation_of_state,
-                         shepard_filter, step_bounds)
+from .core.rates import column_chunks, equation_of_state, family_for, shepard_filter, step_bounds
 from .parts import build_parts
 from .scene import Particles, build_fluid, build_tank, constants, domain_box
 
@@ -85,6 +85,9 @@ class Simulation:
                      "rho_f"):
             setattr(self, name, np.zeros(n))
         self.alpha_d = alpha_d(k.h)
+        # the backend's compiled loops, which the parts call too (sph/core/cpu.py; the cuda
+        # backend's take device arrays: sph/gpu/)
+        self.loops = F64
         ph = cfg["physics"]
         self.gx, self.gz = 0.0, -ph["g"]
         self.shepard_every = ph["shepard_every"]
@@ -96,6 +99,8 @@ class Simulation:
         self._xs2 = np.empty_like(self.xs) if self.xsph_continuity else None
         self.alpha_wall = ph["alpha"] * ph["wall_viscosity"]
         self.symmetric = ph["pair_pass"] == "symmetric"
+        # physics.precision: the pair pass of its family (sph/core/cpu.py)
+        self.precision = ph.get("precision", "float64")
         self.chunks = column_chunks(self.grid.nx)
         self._acc = np.zeros((n, 6)) if self.symmetric else None  # its sums, a row per particle
         self.packing_tau = float(ph["packing_tau"])
@@ -168,6 +173,25 @@ class Simulation:
     def rho(self):
         return self.S[4]
 
+    @property
+    def cell_start(self):
+        return self.grid.cell_start
+
+    def __getstate__(self):
+        """A checkpoint holds the state, not the compiled loops (found again on load)."""
+        return {k: v for k, v in self.__dict__.items() if k != "loops"}
+
+    def __setstate__(self, d):
+        self.__dict__.update(d)
+        self.loops = F64
+
+    backend = "cpu"
+
+    def for_probes(self):
+        """What the probes, the snapshots and the parts' samples read: the simulation itself
+        here; the cuda backend hands a host copy of its state."""
+        return self
+
     def count_kinds(self):
         vals, cnt = np.unique(self.kind, return_counts=True)
         return {kinds.NAMES[int(v)]: int(c) for v, c in zip(vals, cnt)}
@@ -208,21 +232,26 @@ class Simulation:
     def rates(self):
         g, k, S = self.grid, self.k, self.S
         xsu, xsw = (self.xs[0], self.xs[1]) if self.xsph_continuity else (None, None)
+        fam = family_for(getattr(self, "precision", "float64"))
         if self.symmetric:
-            compute_rates_sym(S[0], S[1], S[2], S[3], S[4], self.pr, self.cs, self.irho,
+            fam.compute_rates_sym(S[0], S[1], S[2], S[3], S[4], self.pr, self.cs, self.irho,
                               self.hq, self.kind, g.cell_start, g.nx, g.nz, k.h, k.mass,
                               k.alpha, self.alpha_wall, k.eps, self.alpha_d, self.delta, k.c0,
                               xsu, xsw, self.ax, self.az, self.drho, self.xu, self.xw, self.mu,
                               self.chunks, self._acc)
             return
-        compute_rates(S[0], S[1], S[2], S[3], S[4], self.pr, self.cs, self.irho, self.hq,
+        fam.compute_rates(S[0], S[1], S[2], S[3], S[4], self.pr, self.cs, self.irho, self.hq,
                       self.kind, self.cell, g.cell_start, g.nx, g.nz, k.h, k.mass, k.alpha,
                       self.alpha_wall, k.eps, self.alpha_d, self.delta, k.c0, xsu, xsw, self.ax,
                       self.az, self.drho, self.xu, self.xw, self.mu)
 
+    def step_bounds(self):
+        """The largest fluid |a + g| [m/s^2] and mu term [m/s]."""
+        return step_bounds(self.ax, self.az, self.mu, self.kind, self.gx, self.gz)
+
     def time_step(self):
         k = self.k
-        amax, mmax = step_bounds(self.ax, self.az, self.mu, self.kind, self.gx, self.gz)
+        amax, mmax = self.step_bounds()
         dt_f = math.sqrt(k.h / amax) if amax > 0 else math.inf
         dt_cv = k.h / (k.c0 + mmax)
         return k.cfl * min(dt_f, dt_cv)
@@ -230,7 +259,6 @@ class Simulation:
     def advance(self):
         """Stages 2-3 of a step: density filter when due, then the EOS. Returns whether the
         Verlet integrator must take an Euler step."""
-        S = self.S
         euler = False
         if self.packing:
             self._packing_dt += self.dt
@@ -241,12 +269,7 @@ class Simulation:
         if self.shifting > 0 and self.step > 0:
             self.shift()
         if self.shepard_every and self.step > 0 and self.step % self.shepard_every == 0:
-            g, k = self.grid, self.k
-            shepard_filter(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz,
-                           k.h, self.alpha_d, self.rho_f)
-            if self.integrator == "kdk":
-                S[7] += self.rho_f - S[4]  # shift the half-step density by the same amount
-            S[4][:] = self.rho_f
+            self.shepard()
             euler = True
         elif self.step % self.sync_every == 0:
             euler = True
@@ -254,6 +277,35 @@ class Simulation:
         if self.wall_extrapolated:
             self.wall_pressure()
         return euler
+
+    def shepard(self):
+        """The Shepard density filter of the fluid (and the kdk half-step density shifted by
+        the same amount)."""
+        S, g, k = self.S, self.grid, self.k
+        shepard_filter(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz,
+                       k.h, self.alpha_d, self.rho_f)
+        if self.integrator == "kdk":
+            S[7] += self.rho_f - S[4]  # shift the half-step density by the same amount
+        S[4][:] = self.rho_f
+
+    def update(self, dt, euler):
+        """The integrator's update over dt, then the XSPH velocity of this drift kept for
+        the next rates (physics.xsph_continuity), then the wall reflection."""
+        S, k = self.S, self.k
+        if self.integrator == "kdk":
+            kdk_step(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], self.kind, self.ax,
+                     self.az, self.drho, self.xu, self.xw, dt, self.dt, self.gx, self.gz,
+                     k.rho0, self.paddle_u, self.paddle_w)
+        else:
+            verlet_step(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], self.kind, self.ax,
+                        self.az, self.drho, self.xu, self.xw, dt, euler or self.step == 0,
+                        self.gx, self.gz, k.rho0, self.paddle_u, self.paddle_w)
+        if self.xsph_continuity:
+            self.xs[0][:] = self.xu  # the XSPH velocity of this drift, for the next rates
+            self.xs[1][:] = self.xw
+        if self.reflect:
+            self.n_reflected += reflect_at_walls(S[0], S[1], S[2], S[3], S[5], S[6], self.kind,
+                                                 *self.reflect_box, self.bed_holes)
 
     def shift(self):
         """Particle shifting (core/shifting.py), on the sorted state before the EOS."""
@@ -315,7 +367,7 @@ class Simulation:
 
     def integrate(self, euler):
         """Stages 5-7: parts' hooks, rates, time step, update. Returns dt."""
-        S, k, tm = self.S, self.k, self.timing
+        tm = self.timing
         c0 = _time.perf_counter()
         for p in self.parts:
             p.before_forces(self, self.t)
@@ -332,20 +384,7 @@ class Simulation:
                 f"{1e3 * self.dt_floor:.3g} s: a particle is being fired out; nothing is "
                 f"written")
         c3 = _time.perf_counter()
-        if self.integrator == "kdk":
-            kdk_step(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], self.kind, self.ax,
-                     self.az, self.drho, self.xu, self.xw, dt, self.dt, self.gx, self.gz,
-                     k.rho0, self.paddle_u, self.paddle_w)
-        else:
-            verlet_step(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], self.kind, self.ax,
-                        self.az, self.drho, self.xu, self.xw, dt, euler or self.step == 0,
-                        self.gx, self.gz, k.rho0, self.paddle_u, self.paddle_w)
-        if self.xsph_continuity:
-            self.xs[0][:] = self.xu  # the XSPH velocity of this drift, for the next rates
-            self.xs[1][:] = self.xw
-        if self.reflect:
-            self.n_reflected += reflect_at_walls(S[0], S[1], S[2], S[3], S[5], S[6], self.kind,
-                                                 *self.reflect_box, self.bed_holes)
+        self.update(dt, euler)
         c4 = _time.perf_counter()
         for p in self.parts:
             p.after_step(self, self.t, dt)
@@ -392,7 +431,8 @@ class Recorder:
         return t >= self.next_t - 1e-12
 
     def sample(self):
-        sim, k, g = self.sim, self.sim.k, self.sim.grid
+        sim = self.sim.for_probes()
+        k, g = sim.k, sim.grid
         S = sim.S
         i = self.n
         if i >= self.series["time"].shape[0]:
@@ -447,7 +487,7 @@ class Recorder:
         return self.snapshot_every is not None and t >= self.next_snap - 1e-12
 
     def snapshot(self):
-        sim = self.sim
+        sim = self.sim.for_probes()
         order = np.argsort(sim.pid)
         S = sim.S
         self.snaps.append({

@@ -11,26 +11,12 @@ from __future__ import annotations
 
 import math
 
-from .._numba import njit
+from .cpu import F64
 
 
-@njit(inline="always")
-def wendland_w(q, alpha_d):
-    """Kernel value for q = r/h; alpha_d = 7 / (4 pi h^2)."""
-    if q >= 2.0:
-        return 0.0
-    a = 1.0 - 0.5 * q
-    a2 = a * a
-    return alpha_d * a2 * a2 * (2.0 * q + 1.0)
-
-
-@njit(inline="always")
-def wendland_f(q, alpha_d, h):
-    """Gradient factor F with grad_i W = r_ij F; zero for q >= 2."""
-    if q >= 2.0:
-        return 0.0
-    a = 1.0 - 0.5 * q
-    return -5.0 * alpha_d * a * a * a / (h * h)
+# the compiled kernel of the one source (sph/core/physics.py: kernel_w, kernel_f)
+wendland_w = F64.kernel_w
+wendland_f = F64.kernel_f
 
 
 def alpha_d(h: float) -> float:

@@ -24,8 +24,8 @@ import math
 import numpy as np
 
 from .._numba import njit, njit_parallel, prange
-
-CELLS_PER_SUPPORT = 2  # cells across the kernel support 2h; also the window half-width
+from .cpu import F64
+from .physics import CELLS_PER_SUPPORT  # noqa: F401  (cells across 2h; the window half-width)
 
 
 class Grid:
@@ -44,33 +44,12 @@ class Grid:
         return self.x0, self.z0, 1.0 / self.s, self.nx, self.nz
 
 
-@njit(inline="always")
-def cell_window(c, nx, nz):
-    """Columns xa..xb and rows za..zb-1 of the (2 W + 1)^2 cells around cell c, clipped to
-    the grid (W = CELLS_PER_SUPPORT)."""
-    cx = c // nz
-    cz = c % nz
-    xa = max(cx - CELLS_PER_SUPPORT, 0)
-    xb = min(cx + CELLS_PER_SUPPORT, nx - 1)
-    za = max(cz - CELLS_PER_SUPPORT, 0)
-    zb = min(cz + CELLS_PER_SUPPORT + 1, nz)
-    return xa, xb, za, zb
-
-
-@njit(inline="always")
-def column_slice(cell_start, cx, za, zb, nz):
-    """Index range [j0, j1) of the particles in rows za..zb-1 of column cx: one contiguous
-    slice in column-major cell order. Every loop over a window goes through this, so that
-    the cell layout is written down here and in ``point_cell`` / ``cell_window`` only."""
-    return cell_start[cx * nz + za], cell_start[cx * nz + zb]
-
-
-@njit(inline="always")
-def point_cell(px, pz, x0, z0, inv_s, nx, nz):
-    """Cell of the point (px, pz), clamped into the grid."""
-    cx = min(max(int(math.floor((px - x0) * inv_s)), 0), nx - 1)
-    cz = min(max(int(math.floor((pz - z0) * inv_s)), 0), nz - 1)
-    return cx * nz + cz
+# the cell layout, written down once in the one source (sph/core/physics.py): the
+# (2 W + 1)^2 window of a cell clipped to the grid (columns xa..xb, rows za..zb-1), the
+# contiguous slice of a column's rows, and the cell of a point clamped into the grid
+cell_window = F64.cell_window
+column_slice = F64.column_slice
+point_cell = F64.point_cell
 
 
 @njit_parallel

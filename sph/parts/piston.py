@@ -54,7 +54,6 @@ import numpy as np
 from .. import theory
 from ..keys import Bool, ConfigError, Dict, Num, Str
 from ..core import kinds
-from ..probes import sample_gauges
 from ..scene import hydrostatic_density, lattice, make
 from .base import Part, register
 
@@ -253,9 +252,9 @@ class Piston(Part):
         g, k = sim.grid, sim.k
         self._g[0] = self.X + self.x_gauge
         ztop = self.d + 4 * self.c["H"] + 2 * k.h
-        sample_gauges(self._g, ztop, -0.5 * k.dp, 0.25 * k.dp, sim.S[0], sim.S[1], sim.S[4],
-                      sim.kind, g.cell_start, g.x0, g.z0, 1.0 / g.s, g.nx, g.nz, k.h, k.mass,
-                      sim.alpha_d, self._eta)
+        sim.loops.sample_gauges(self._g, ztop, -0.5 * k.dp, 0.25 * k.dp, sim.S[0], sim.S[1],
+                                sim.S[4], sim.kind, sim.cell_start, g.x0, g.z0, 1.0 / g.s,
+                                g.nx, g.nz, k.h, k.mass, sim.alpha_d, self._eta)
         e = self._eta[0] - self.d
         return 0.0 if not math.isfinite(e) else e
 

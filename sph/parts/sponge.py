@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 
-from .._numba import njit_parallel, prange
+from ..core.cpu import F64
 from ..keys import ConfigError, Dict, Num
 from .base import Part, register
 
@@ -21,13 +21,8 @@ SCHEMA = Dict({
 }, optional=True, doc="sponge layer at the far end")
 
 
-@njit_parallel
-def sponge_forces(x, u, w, kind, ax, az, x_s, l_s, alpha_s, u_t):
-    for i in prange(x.shape[0]):
-        if kind[i] == 0 and x[i] > x_s and x[i] < x_s + l_s:
-            mu = alpha_s * (x[i] - x_s) / l_s
-            ax[i] -= mu * (u[i] - u_t)
-            az[i] -= mu * w[i]
+# the CPU loop over the one source's sponge_at (sph/core/physics.py)
+sponge_forces = F64.sponge_forces
 
 
 @register
@@ -56,5 +51,5 @@ class Sponge(Part):
 
     def add_forces(self, sim, t):
         c = self.c
-        sponge_forces(sim.S[0], sim.S[2], sim.S[3], sim.kind, sim.ax, sim.az, c["x_start"],
-                      c["length"], c["alpha_s"], c["u_target"])
+        sim.loops.sponge_forces(sim.S[0], sim.S[2], sim.S[3], sim.kind, sim.ax, sim.az,
+                                c["x_start"], c["length"], c["alpha_s"], c["u_target"])

@@ -1,0 +1,292 @@
+"""The CPU backend's loops: ``prange`` over particles (or gauges), each iteration one body
+of the one source (``sph/core/physics.py``), compiled with Numba by
+:func:`sph.core.build.family`.
+
+``F64`` is the float64 family, compiled at import (lazily, on first call, and cached on
+disk); :func:`family_for` gives the family of a ``physics.precision`` (``mixed``: the pair
+pass in float32). Only the pair pass differs between the two: the other loops are the
+float64 family's in both.
+
+The symmetric pair pass (``compute_rates_sym``) is the CPU's own loop order, evaluating each
+pair once and sending its terms to both particles; its terms are the one source's.
+"""
+from __future__ import annotations
+
+import math  # noqa: F401  (in the families' globals)
+
+from .._numba import njit, njit_parallel, prange
+from .build import family, physics_functions
+
+
+# ---------------------------------------------------------------- the loops
+def equation_of_state(rho, rho0, c0, gz, p, cs, pr, irho, hq):
+    for i in prange(rho.shape[0]):
+        eos_at(i, rho, rho0, c0, gz, p, cs, pr, irho, hq)  # noqa: F821
+
+
+def compute_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz,
+                  h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
+                  ax, az, drho, xu, xw, mu_max):
+    for i in prange(x.shape[0]):
+        rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz,  # noqa: F821
+                 h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
+                 ax, az, drho, xu, xw, mu_max)
+
+
+def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, nz,
+                      h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
+                      ax, az, drho, xu, xw, mu_max, chunks, acc):
+    n = x.shape[0]
+    hf = F(h)  # noqa: F821
+    h2 = h * h
+    r2max = 4.0 * h2
+    eta2 = F(0.01 * h2)  # noqa: F821
+    inv_h = F(1.0 / h)  # noqa: F821
+    adf = F(alpha_d)  # noqa: F821
+    af = F(alpha)  # noqa: F821
+    awf = F(alpha_wall)  # noqa: F821
+    dd = 2.0 * delta * h * c0
+    xsph = eps != 0.0   # with eps = 0 the XSPH sums are zero: skip them
+    for i in prange(n):
+        for m in range(6):
+            acc[i, m] = 0.0
+    nch = chunks.shape[0] - 1
+    for phase in range(2):
+        for cc in prange((nch - phase + 1) // 2):
+            ch = 2 * cc + phase
+            for cx in range(chunks[ch], chunks[ch + 1]):
+                for cz in range(nz):
+                    c = cx * nz + cz
+                    # xr: last column of the half window; rows za..zb-1
+                    _, xr, za, zb = cell_window(c, nx, nz)  # noqa: F821
+                    for i in range(cell_start[c], cell_start[c + 1]):
+                        ki = kind[i]
+                        fi = ki == FLUID  # noqa: F821
+                        mi = is_moving(ki)  # noqa: F821
+                        wi = ki == WALL or ki == PADDLE  # noqa: F821
+                        xi = x[i]
+                        zi = z[i]
+                        ui = u[i]
+                        wvi = w[i]
+                        uci = ui
+                        wci = wvi
+                        if xsu is not None:
+                            uci += xsu[i]
+                            wci += xsw[i]
+                        rhoi = rho[i]
+                        rhoif = F(rhoi)  # noqa: F821
+                        pri = F(pr[i])  # noqa: F821
+                        ci = F(cs[i])  # noqa: F821
+                        hqi = F(hq[i])  # noqa: F821
+                        iri = F(irho[i])  # noqa: F821
+                        sax = 0.0
+                        saz = 0.0
+                        sdr = 0.0
+                        sxu = 0.0
+                        sxw = 0.0
+                        smu = 0.0
+                        for rx in range(cx, xr + 1):
+                            j0, j1 = column_slice(cell_start, rx, za, zb, nz)  # noqa: F821
+                            if rx == cx:
+                                j0 = i + 1
+                            for j in range(j0, j1):
+                                dx = F(xi - x[j])  # noqa: F821
+                                dz = F(zi - z[j])  # noqa: F821
+                                r2 = dx * dx + dz * dz
+                                if r2 >= r2max:
+                                    continue
+                                kj = kind[j]
+                                fj = kj == FLUID  # noqa: F821
+                                mj = is_moving(kj)  # noqa: F821
+                                wj = kj == WALL or kj == PADDLE  # noqa: F821
+                                # who takes anything from this pair
+                                ti = fi or (wi and mj)
+                                tj = fj or (wj and mi)
+                                if not (ti or tj):
+                                    continue
+                                q = math.sqrt(r2) * inv_h
+                                f = kernel_f(q, adf, hf)  # noqa: F821
+                                du = F(ui - u[j])  # noqa: F821
+                                dw = F(wvi - w[j])  # noqa: F821
+                                vr = du * dx + dw * dz
+                                if xsu is not None:
+                                    cont = (F(uci - u[j] - xsu[j]) * dx  # noqa: F821
+                                            + F(wci - w[j] - xsw[j]) * dz) * f  # noqa: F821
+                                else:
+                                    cont = vr * f
+                                if ti:
+                                    sdr += cont
+                                if tj:
+                                    acc[j, 2] += cont
+                                if not (fi or fj):
+                                    continue    # a wall-buffer pair: continuity only
+                                mu = viscous_mu(vr, r2, hf, eta2)  # noqa: F821
+                                pij = pri + F(pr[j])  # noqa: F821
+                                both = mi and mj
+                                if vr < F(0.0):  # noqa: F821
+                                    a_ij = af if both else awf
+                                    pij -= viscous_pi(a_ij, ci, F(cs[j]), rhoif,  # noqa: F821
+                                                      F(rho[j]), mu)  # noqa: F821
+                                amu = -mu if mu < F(0.0) else mu  # noqa: F821
+                                fx = pij * f * dx
+                                fz = pij * f * dz
+                                if fi:
+                                    sax -= fx
+                                    saz -= fz
+                                    if amu > smu:
+                                        smu = amu
+                                if fj:
+                                    acc[j, 0] += fx
+                                    acc[j, 1] += fz
+                                    if amu > acc[j, 5]:
+                                        acc[j, 5] = amu
+                                if both:
+                                    if xsph:
+                                        wk = xsph_weight(q, adf, rhoif, F(rho[j]))  # noqa: F821
+                                        if fi:
+                                            sxu -= du * wk
+                                            sxw -= dw * wk
+                                        if fj:
+                                            acc[j, 3] += du * wk
+                                            acc[j, 4] += dw * wk
+                                    if fi and fj:
+                                        hqj = F(hq[j])  # noqa: F821
+                                        sdr += dd * diffusion(F(rhoi - rho[j]),  # noqa: F821
+                                                              F(irho[j]), hqi, hqj, dz) * f  # noqa: F821
+                                        acc[j, 2] += dd * diffusion(F(rho[j] - rhoi), iri,  # noqa: F821
+                                                                    hqj, hqi, -dz) * f
+                        acc[i, 0] += sax
+                        acc[i, 1] += saz
+                        acc[i, 2] += sdr
+                        acc[i, 3] += sxu
+                        acc[i, 4] += sxw
+                        if smu > acc[i, 5]:
+                            acc[i, 5] = smu
+    em = eps * mass
+    for i in prange(n):
+        ax[i] = mass * acc[i, 0]
+        az[i] = mass * acc[i, 1]
+        drho[i] = mass * acc[i, 2]
+        xu[i] = em * acc[i, 3]
+        xw[i] = em * acc[i, 4]
+        mu_max[i] = acc[i, 5]
+
+
+def step_bounds(ax, az, mu_max, kind, gx, gz):
+    amax = 0.0
+    mmax = 0.0
+    for i in range(ax.shape[0]):
+        if kind[i] == FLUID:  # noqa: F821
+            a = accel2(ax[i], az[i], gx, gz)  # noqa: F821
+            if a > amax:
+                amax = a
+            if mu_max[i] > mmax:
+                mmax = mu_max[i]
+    return math.sqrt(amax), mmax
+
+
+def shepard_filter(x, z, rho, kind, cell, cell_start, nx, nz, h, alpha_d, out):
+    for i in prange(x.shape[0]):
+        shepard_at(i, x, z, rho, kind, cell, cell_start, nx, nz, h, alpha_d, out)  # noqa: F821
+
+
+def extrapolate_wall_pressure(x, z, rho, p, kind, cell, cell_start, nx, nz, h, alpha_d,
+                              rho0, c0, gx, gz, paddle_ax, paddle_az, cs, pr, irho, hq):
+    for i in prange(x.shape[0]):
+        wall_pressure_at(i, x, z, rho, p, kind, cell, cell_start, nx, nz, h, alpha_d,  # noqa: F821
+                         rho0, c0, gx, gz, paddle_ax, paddle_az, cs, pr, irho, hq)
+
+
+def shift_sums(x, z, u, w, rho, kind, cell, cell_start, nx, nz, h, mass, alpha_d, out):
+    for i in prange(x.shape[0]):
+        shift_sums_at(i, x, z, u, w, rho, kind, cell, cell_start, nx, nz, h, mass,  # noqa: F821
+                      alpha_d, out)
+
+
+def apply_shift(x, z, u, w, rho, uh, wh, rhoh, kind, cell, cell_start, nx, nz, h, dp, a,
+                sums, shift):
+    n = x.shape[0]
+    for i in prange(n):
+        shift_of_at(i, x, z, kind, cell, cell_start, nx, nz, h, dp, a, sums, shift)  # noqa: F821
+    for i in prange(n):
+        shift_apply_at(i, x, z, u, w, rho, uh, wh, rhoh, sums, shift)  # noqa: F821
+
+
+def verlet_step(x, z, u, w, rho, up, wp, rhop, kind, ax, az, drho, xu, xw,
+                dt, euler, gx, gz, rho0, paddle_u, paddle_w):
+    for i in prange(x.shape[0]):
+        verlet_at(i, x, z, u, w, rho, up, wp, rhop, kind, ax, az, drho, xu, xw,  # noqa: F821
+                  dt, euler, gx, gz, rho0, paddle_u, paddle_w)
+
+
+def kdk_step(x, z, u, w, rho, uh, wh, rhoh, kind, ax, az, drho, xu, xw,
+             dt, dt_prev, gx, gz, rho0, paddle_u, paddle_w):
+    for i in prange(x.shape[0]):
+        kdk_at(i, x, z, u, w, rho, uh, wh, rhoh, kind, ax, az, drho, xu, xw,  # noqa: F821
+               dt, dt_prev, gx, gz, rho0, paddle_u, paddle_w)
+
+
+def reflect_at_walls(x, z, u, w, uh, wh, kind, xlo, xhi, zlo, holes):
+    count = 0
+    for i in prange(x.shape[0]):
+        count += reflect_at(i, x, z, u, w, uh, wh, kind, xlo, xhi, zlo, holes)  # noqa: F821
+    return count
+
+
+def sponge_forces(x, u, w, kind, ax, az, x_s, l_s, alpha_s, u_t):
+    for i in prange(x.shape[0]):
+        sponge_at(i, x, u, w, kind, ax, az, x_s, l_s, alpha_s, u_t)  # noqa: F821
+
+
+def sample_gauges(gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz,
+                  h, mass, alpha_d, out):
+    for g in prange(gx.shape[0]):
+        gauge_at(g, gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx,  # noqa: F821
+                 nz, h, mass, alpha_d, out)
+
+
+def sample_points(px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, nx, nz,
+                  h, mass, alpha_d, out_u, out_w, out_p):
+    for k in prange(px.shape[0]):
+        point_at(k, px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, nx, nz,  # noqa: F821
+                 h, mass, alpha_d, out_u, out_w, out_p)
+
+
+# loops that write one scalar result are serial (a reduction)
+_SERIAL = ("step_bounds",)
+_PAIR_PASS = ("compute_rates", "compute_rates_sym")
+_LOOPS = (equation_of_state, compute_rates, compute_rates_sym, step_bounds, shepard_filter,
+          extrapolate_wall_pressure, shift_sums, apply_shift, verlet_step, kdk_step,
+          reflect_at_walls, sponge_forces, sample_gauges, sample_points)
+
+
+def _inline(fn):
+    return njit(inline="always")(fn)
+
+
+def _body(fn):
+    """The gather pass's bodies: compiled as functions of their own (Numba's inlining
+    refuses a body that calls a body with this many arguments); one call a particle."""
+    return njit(fn)
+
+
+_BODIES = ("rates_at", "fluid_rates_at", "wall_rates_at")
+
+
+def _build(precision: str, loops):
+    funcs = [(fn, _body if fn.__name__ in _BODIES else _inline) for fn in physics_functions()]
+    funcs += [(fn, njit if fn.__name__ in _SERIAL else njit_parallel) for fn in loops]
+    return family(funcs, f"cpu_{precision}", precision)
+
+
+F64 = _build("float64", _LOOPS)
+_FAMILIES = {"float64": F64}
+
+
+def family_for(precision: str):
+    """The CPU family of ``physics.precision``: float64, or mixed (its pair pass in
+    float32; the other loops are float64's)."""
+    if precision not in _FAMILIES:
+        _FAMILIES[precision] = _build(precision, [fn for fn in _LOOPS
+                                                  if fn.__name__ in _PAIR_PASS])
+    return _FAMILIES[precision]

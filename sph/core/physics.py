@@ -1,0 +1,649 @@
+"""The one source of the engine's physics: every pair term and every per-particle body,
+written once as plain functions of scalars and arrays (docs/method.md, one source).
+
+Nothing here is compiled where it is written. :func:`sph.core.build.family` compiles these
+functions for a target: the CPU backend with Numba's ``njit`` (``sph/core/cpu.py``; the
+``prange`` loops over particles call the bodies ``*_at(i, ...)``) and the CUDA backend with
+``cuda.jit(device=True)`` (``sph/gpu/kernels.py``; one thread a particle calls the same
+body). So an equation changed here changes both backends, and no equation exists twice.
+
+``F`` is the pair arithmetic's float type, set by each build: ``float64`` for
+``physics.precision: float64``, ``float32`` for ``mixed``. Positions and densities are
+stored in float64; the pair pass takes differences in float64 and casts them (``F(xi -
+x[j])``), does the pair arithmetic in F, and sums in float64. Every literal of the pair
+terms is written ``F(...)``, since Numba types a bare literal as float64 and would promote
+the float32 arithmetic back to float64. With F = float64 every cast is the identity and the
+arithmetic is the float64 engine's, to the last bit.
+
+The formulas, their references and the measurements behind each choice are in
+``sph/core/rates.py`` (the rates), ``walls.py``, ``shifting.py``, ``integrator.py``,
+``sph/probes.py`` and the parts; this module is their code.
+"""
+from __future__ import annotations
+
+import math
+
+F = float   # replaced by each build (sph/core/build.py)
+
+# particle kinds as literals, so that the compiled loops see compile-time constants
+# (sph/core/kinds.py names them)
+FLUID = 0
+WALL = 1
+PADDLE = 2
+BUFFER_IN = 3
+BUFFER_OUT = 4
+WALL_IMPOSED = 5
+
+CELLS_PER_SUPPORT = 2   # cells across the kernel support 2h; also the window half-width
+
+# particle shifting (sph/core/shifting.py)
+SURFACE_C = 0.9
+FREE_C = 0.5
+SHIFT_MAX = 0.05
+
+
+# ---------------------------------------------------------------- cell list (neighbours.py)
+def cell_window(c, nx, nz):
+    cx = c // nz
+    cz = c % nz
+    xa = max(cx - CELLS_PER_SUPPORT, 0)
+    xb = min(cx + CELLS_PER_SUPPORT, nx - 1)
+    za = max(cz - CELLS_PER_SUPPORT, 0)
+    zb = min(cz + CELLS_PER_SUPPORT + 1, nz)
+    return xa, xb, za, zb
+
+
+def column_slice(cell_start, cx, za, zb, nz):
+    return cell_start[cx * nz + za], cell_start[cx * nz + zb]
+
+
+def point_cell(px, pz, x0, z0, inv_s, nx, nz):
+    cx = min(max(int(math.floor((px - x0) * inv_s)), 0), nx - 1)
+    cz = min(max(int(math.floor((pz - z0) * inv_s)), 0), nz - 1)
+    return cx * nz + cz
+
+
+# ---------------------------------------------------------------- kernel (kernel.py)
+def kernel_w(q, alpha_d):
+    if q >= F(2.0):
+        return F(0.0)
+    a = F(1.0) - F(0.5) * q
+    a2 = a * a
+    return alpha_d * a2 * a2 * (F(2.0) * q + F(1.0))
+
+
+def kernel_f(q, alpha_d, h):
+    if q >= F(2.0):
+        return F(0.0)
+    a = F(1.0) - F(0.5) * q
+    return F(-5.0) * alpha_d * a * a * a / (h * h)
+
+
+# ---------------------------------------------------------------- pair terms (rates.py)
+def viscous_mu(vr, r2, h, eta2):
+    """mu_ij = h u_ij . r_ij / (r_ij^2 + 0.01 h^2)."""
+    return h * vr / (r2 + eta2)
+
+
+def viscous_pi(alpha_ij, ci, cj, rhoi, rhoj, mu):
+    """Monaghan's Pi_ij for an approaching pair (mu < 0), as added to p_i/rho_i^2 +
+    p_j/rho_j^2 with a minus sign."""
+    return alpha_ij * (ci + cj) * mu / (rhoi + rhoj)
+
+
+def diffusion(drho_ij, irhoj, hqi, hqj, dz):
+    """The density diffusion's pair factor [(rho_i - rho_j) - (rho_i - rho_j)^H] / rho_j,
+    without 2 delta h c0 F_ij."""
+    return drho_ij * irhoj - F(0.5) * (hqi + hqj) * dz
+
+
+def xsph_weight(q, alpha_d, rhoi, rhoj):
+    """W_ij / rhobar_ij of the XSPH correction."""
+    return kernel_w(q, alpha_d) * F(2.0) / (rhoi + rhoj)
+
+
+def is_moving(k):
+    return k == FLUID or k == BUFFER_IN or k == BUFFER_OUT
+
+
+# ---------------------------------------------------------------- EOS (rates.py)
+def eos_at(i, rho, rho0, c0, gz, p, cs, pr, irho, hq):
+    b = rho0 * c0 * c0 / 7.0
+    r = rho[i] * (1.0 / rho0)
+    r3 = r * r * r
+    pi = b * (r3 * r3 * r - 1.0)
+    ci = c0 * r3
+    ir = 1.0 / rho[i]
+    p[i] = pi
+    cs[i] = ci
+    pr[i] = pi * ir * ir
+    irho[i] = ir
+    hq[i] = gz / (ci * ci)
+
+
+# ---------------------------------------------------------------- the gather pass (rates.py)
+def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz,
+                   h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
+                   ax, az, drho, xu, xw, mu_max):
+    hf = F(h)
+    h2 = h * h
+    r2max = 4.0 * h2
+    eta2 = F(0.01 * h2)
+    inv_h = F(1.0 / h)
+    adf = F(alpha_d)
+    af = F(alpha)
+    awf = F(alpha_wall)
+    dd = 2.0 * delta * h * c0
+    xsph = eps != 0.0
+    xa, xb, za, zb = cell_window(cell[i], nx, nz)
+    xi = x[i]
+    zi = z[i]
+    ui = u[i]
+    wi = w[i]
+    uci = ui
+    wci = wi
+    if xsu is not None:
+        uci += xsu[i]
+        wci += xsw[i]
+    rhoi = rho[i]
+    rhoif = F(rhoi)
+    pri = F(pr[i])
+    ci = F(cs[i])
+    hqi = F(hq[i])
+    sax = 0.0
+    saz = 0.0
+    sdr = 0.0
+    sxu = 0.0
+    sxw = 0.0
+    smu = 0.0
+    sdd = 0.0
+    for rx in range(xa, xb + 1):
+        j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+        for j in range(j0, j1):
+            dx = F(xi - x[j])
+            dz = F(zi - z[j])
+            r2 = dx * dx + dz * dz
+            if r2 >= r2max:
+                continue
+            q = math.sqrt(r2) * inv_h
+            f = kernel_f(q, adf, hf)
+            du = F(ui - u[j])
+            dw = F(wi - w[j])
+            vr = du * dx + dw * dz
+            if xsu is not None:
+                sdr += (F(uci - u[j] - xsu[j]) * dx + F(wci - w[j] - xsw[j]) * dz) * f
+            else:
+                sdr += vr * f
+            mu = viscous_mu(vr, r2, hf, eta2)
+            pij = pri + F(pr[j])
+            kj = kind[j]
+            moving = is_moving(kj)
+            if vr < F(0.0):
+                a_ij = af if moving else awf
+                pij -= viscous_pi(a_ij, ci, F(cs[j]), rhoif, F(rho[j]), mu)
+                if -mu > smu:
+                    smu = -mu
+            elif mu > smu:
+                smu = mu
+            sax -= pij * f * dx
+            saz -= pij * f * dz
+            if moving:
+                if xsph:
+                    wk = xsph_weight(q, adf, rhoif, F(rho[j]))
+                    sxu -= du * wk
+                    sxw -= dw * wk
+                if kj == FLUID:
+                    sdd += diffusion(F(rhoi - rho[j]), F(irho[j]), hqi, F(hq[j]), dz) * f
+    ax[i] = mass * sax
+    az[i] = mass * saz
+    drho[i] = mass * (sdr + dd * sdd)
+    xu[i] = eps * mass * sxu
+    xw[i] = eps * mass * sxw
+    mu_max[i] = smu
+
+
+def wall_rates_at(i, x, z, u, w, kind, cell, cell_start, nx, nz, h, mass, alpha_d, xsu, xsw,
+                  ax, az, drho, xu, xw, mu_max):
+    hf = F(h)
+    r2max = 4.0 * h * h
+    inv_h = F(1.0 / h)
+    adf = F(alpha_d)
+    xa, xb, za, zb = cell_window(cell[i], nx, nz)
+    xi = x[i]
+    zi = z[i]
+    ui = u[i]
+    wi = w[i]
+    sdr = 0.0
+    for rx in range(xa, xb + 1):
+        j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+        for j in range(j0, j1):
+            kj = kind[j]
+            if kj == WALL or kj == PADDLE or kj == WALL_IMPOSED:
+                continue
+            dx = F(xi - x[j])
+            dz = F(zi - z[j])
+            r2 = dx * dx + dz * dz
+            if r2 >= r2max:
+                continue
+            f = kernel_f(math.sqrt(r2) * inv_h, adf, hf)
+            if xsu is not None:
+                sdr += (F(ui - u[j] - xsu[j]) * dx + F(wi - w[j] - xsw[j]) * dz) * f
+            else:
+                sdr += (F(ui - u[j]) * dx + F(wi - w[j]) * dz) * f
+    ax[i] = 0.0
+    az[i] = 0.0
+    drho[i] = mass * sdr
+    xu[i] = 0.0
+    xw[i] = 0.0
+    mu_max[i] = 0.0
+
+
+def rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz,
+             h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
+             ax, az, drho, xu, xw, mu_max):
+    """Fluid i: pressure + viscous acceleration, continuity, XSPH, mu_max; wall or paddle i:
+    continuity from fluid and buffer neighbours; other kinds: nothing."""
+    ki = kind[i]
+    if ki == FLUID:
+        fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz,
+                       h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
+                       ax, az, drho, xu, xw, mu_max)
+    elif ki == WALL or ki == PADDLE:
+        wall_rates_at(i, x, z, u, w, kind, cell, cell_start, nx, nz, h, mass, alpha_d,
+                      xsu, xsw, ax, az, drho, xu, xw, mu_max)
+    else:
+        ax[i] = 0.0
+        az[i] = 0.0
+        drho[i] = 0.0
+        xu[i] = 0.0
+        xw[i] = 0.0
+        mu_max[i] = 0.0
+
+
+def accel2(axi, azi, gx, gz):
+    """|a + g|^2 of a fluid particle, for the time step's bound (fluid particles only)."""
+    a_x = axi + gx
+    a_z = azi + gz
+    return a_x * a_x + a_z * a_z
+
+
+# ---------------------------------------------------------------- kernel sums, Shepard
+def kernel_sums(i, x, z, rho, cell, cell_start, nx, nz, h, alpha_d):
+    r2max = 4.0 * h * h
+    xa, xb, za, zb = cell_window(cell[i], nx, nz)
+    num = 0.0
+    den = 0.0
+    for rx in range(xa, xb + 1):
+        j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+        for j in range(j0, j1):
+            dx = x[i] - x[j]
+            dz = z[i] - z[j]
+            r2 = dx * dx + dz * dz
+            if r2 < r2max:
+                wk = kernel_w(math.sqrt(r2) / h, alpha_d)
+                num += wk
+                den += wk / rho[j]
+    return num, den
+
+
+def shepard_at(i, x, z, rho, kind, cell, cell_start, nx, nz, h, alpha_d, out):
+    if kind[i] != FLUID:
+        out[i] = rho[i]
+        return
+    num, den = kernel_sums(i, x, z, rho, cell, cell_start, nx, nz, h, alpha_d)
+    out[i] = num / den
+
+
+# ---------------------------------------------------------------- extrapolated walls (walls.py)
+def wall_pressure_at(i, x, z, rho, p, kind, cell, cell_start, nx, nz, h, alpha_d,
+                     rho0, c0, gx, gz, paddle_ax, paddle_az, cs, pr, irho, hq):
+    ki = kind[i]
+    if ki != WALL and ki != PADDLE:
+        return
+    r2max = 4.0 * h * h
+    inv_h = 1.0 / h
+    b = rho0 * c0 * c0 / 7.0
+    p_floor = -0.999 * b
+    if ki == PADDLE:
+        bx = gx - paddle_ax
+        bz = gz - paddle_az
+    else:
+        bx = gx
+        bz = gz
+    xa, xb, za, zb = cell_window(cell[i], nx, nz)
+    xi = x[i]
+    zi = z[i]
+    sw = 0.0
+    sp = 0.0
+    for rx in range(xa, xb + 1):
+        j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+        for j in range(j0, j1):
+            kj = kind[j]
+            if not is_moving(kj):
+                continue
+            dx = xi - x[j]
+            dz = zi - z[j]
+            r2 = dx * dx + dz * dz
+            if r2 >= r2max:
+                continue
+            wk = kernel_w(math.sqrt(r2) * inv_h, alpha_d)
+            sw += wk
+            sp += (p[j] + rho[j] * (bx * dx + bz * dz)) * wk
+    pw = sp / sw if sw > 0.0 else 0.0
+    if pw < p_floor:
+        pw = p_floor
+    r = (1.0 + pw / b) ** (1.0 / 7.0)
+    rw = rho0 * r
+    r3 = r * r * r
+    ci = c0 * r3
+    ir = 1.0 / rw
+    rho[i] = rw
+    p[i] = pw
+    cs[i] = ci
+    pr[i] = pw * ir * ir
+    irho[i] = ir
+    hq[i] = gz / (ci * ci)
+
+
+# ---------------------------------------------------------------- shifting (shifting.py)
+def shift_sums_at(i, x, z, u, w, rho, kind, cell, cell_start, nx, nz, h, mass, alpha_d, out):
+    if kind[i] != FLUID:
+        out[i, 0] = 2.0
+        for c in range(1, 9):
+            out[i, c] = 0.0
+        return
+    r2max = 4.0 * h * h
+    inv_h = 1.0 / h
+    xa, xb, za, zb = cell_window(cell[i], nx, nz)
+    xi = x[i]
+    zi = z[i]
+    ui = u[i]
+    wi = w[i]
+    ri = rho[i]
+    sc = 0.0
+    scx = 0.0
+    scz = 0.0
+    sux = 0.0
+    suz = 0.0
+    swx = 0.0
+    swz = 0.0
+    srx = 0.0
+    srz = 0.0
+    for rx in range(xa, xb + 1):
+        j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+        for j in range(j0, j1):
+            dx = xi - x[j]
+            dz = zi - z[j]
+            r2 = dx * dx + dz * dz
+            if r2 >= r2max:
+                continue
+            q = math.sqrt(r2) * inv_h
+            vj = mass / rho[j]
+            sc += vj * kernel_w(q, alpha_d)
+            f = vj * kernel_f(q, alpha_d, h)
+            gx = f * dx
+            gz = f * dz
+            scx += gx
+            scz += gz
+            if is_moving(kind[j]):
+                du = u[j] - ui
+                dw = w[j] - wi
+                dr = rho[j] - ri
+                sux += du * gx
+                suz += du * gz
+                swx += dw * gx
+                swz += dw * gz
+                srx += dr * gx
+                srz += dr * gz
+    out[i, 0] = sc
+    out[i, 1] = scx
+    out[i, 2] = scz
+    out[i, 3] = sux
+    out[i, 4] = suz
+    out[i, 5] = swx
+    out[i, 6] = swz
+    out[i, 7] = srx
+    out[i, 8] = srz
+
+
+def shift_of_at(i, x, z, kind, cell, cell_start, nx, nz, h, dp, a, sums, shift):
+    shift[i, 0] = 0.0
+    shift[i, 1] = 0.0
+    if kind[i] != FLUID or sums[i, 0] < FREE_C:
+        return
+    r2max = 4.0 * h * h
+    coef = a * h * h
+    cap = SHIFT_MAX * dp
+    gcx = sums[i, 1]
+    gcz = sums[i, 2]
+    sx = -coef * gcx
+    sz = -coef * gcz
+    surface = sums[i, 0] < SURFACE_C
+    if not surface:
+        xa, xb, za, zb = cell_window(cell[i], nx, nz)
+        for rx in range(xa, xb + 1):
+            j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+            for j in range(j0, j1):
+                if sums[j, 0] >= SURFACE_C:
+                    continue
+                dx = x[i] - x[j]
+                dz = z[i] - z[j]
+                if dx * dx + dz * dz < r2max:
+                    surface = True
+                    break
+            if surface:
+                break
+    if surface:
+        g = math.sqrt(gcx * gcx + gcz * gcz)
+        if g > 0.0:
+            nxs = gcx / g
+            nzs = gcz / g
+            sn = sx * nxs + sz * nzs
+            sx -= sn * nxs
+            sz -= sn * nzs
+    s = math.sqrt(sx * sx + sz * sz)
+    if s > cap:
+        sx *= cap / s
+        sz *= cap / s
+    shift[i, 0] = sx
+    shift[i, 1] = sz
+
+
+def shift_apply_at(i, x, z, u, w, rho, uh, wh, rhoh, sums, shift):
+    sx = shift[i, 0]
+    sz = shift[i, 1]
+    if sx == 0.0 and sz == 0.0:
+        return
+    du = sx * sums[i, 3] + sz * sums[i, 4]
+    dw = sx * sums[i, 5] + sz * sums[i, 6]
+    drho = sx * sums[i, 7] + sz * sums[i, 8]
+    u[i] += du
+    uh[i] += du
+    w[i] += dw
+    wh[i] += dw
+    rho[i] += drho
+    rhoh[i] += drho
+    x[i] += sx
+    z[i] += sz
+
+
+# ---------------------------------------------------------------- integrators (integrator.py)
+def verlet_at(i, x, z, u, w, rho, up, wp, rhop, kind, ax, az, drho, xu, xw,
+              dt, euler, gx, gz, rho0, paddle_u, paddle_w):
+    k = kind[i]
+    dt2 = 0.5 * dt * dt
+    if k == FLUID:
+        a_x = ax[i] + gx
+        a_z = az[i] + gz
+        x[i] += dt * (u[i] + xu[i]) + dt2 * a_x
+        z[i] += dt * (w[i] + xw[i]) + dt2 * a_z
+        if euler:
+            un = u[i] + dt * a_x
+            wn = w[i] + dt * a_z
+            rn = rho[i] + dt * drho[i]
+        else:
+            un = up[i] + 2.0 * dt * a_x
+            wn = wp[i] + 2.0 * dt * a_z
+            rn = rhop[i] + 2.0 * dt * drho[i]
+        up[i] = u[i]
+        wp[i] = w[i]
+        rhop[i] = rho[i]
+        u[i] = un
+        w[i] = wn
+        rho[i] = rn
+    elif k == WALL or k == PADDLE:
+        if euler:
+            rn = rho[i] + dt * drho[i]
+        else:
+            rn = rhop[i] + 2.0 * dt * drho[i]
+        if rn < rho0:
+            rn = rho0
+        rhop[i] = rho[i] if rho[i] >= rho0 else rho0
+        rho[i] = rn
+        if k == PADDLE:
+            x[i] += dt * paddle_u
+            z[i] += dt * paddle_w
+            u[i] = paddle_u
+            w[i] = paddle_w
+
+
+def kdk_at(i, x, z, u, w, rho, uh, wh, rhoh, kind, ax, az, drho, xu, xw,
+           dt, dt_prev, gx, gz, rho0, paddle_u, paddle_w):
+    k = kind[i]
+    if k == FLUID:
+        a_x = ax[i] + gx
+        a_z = az[i] + gz
+        kick = 0.5 * (dt_prev + dt)
+        un = uh[i] + kick * a_x
+        wn = wh[i] + kick * a_z
+        rn = rhoh[i] + kick * drho[i]
+        x[i] += dt * (un + xu[i])
+        z[i] += dt * (wn + xw[i])
+        uh[i] = un
+        wh[i] = wn
+        rhoh[i] = rn
+        u[i] = un + 0.5 * dt * a_x
+        w[i] = wn + 0.5 * dt * a_z
+        rho[i] = rn + 0.5 * dt * drho[i]
+    elif k == WALL or k == PADDLE:
+        rn = rhoh[i] + 0.5 * (dt_prev + dt) * drho[i]
+        if rn < rho0:
+            rn = rho0
+        rhoh[i] = rn
+        rp = rn + 0.5 * dt * drho[i]
+        rho[i] = rp if rp >= rho0 else rho0
+        if k == PADDLE:
+            x[i] += dt * paddle_u
+            z[i] += dt * paddle_w
+            u[i] = paddle_u
+            w[i] = paddle_w
+
+
+def mirror(pos, vel, velh, plane, inward):
+    if vel * inward < 0.0:
+        vel = -vel
+    if velh * inward < 0.0:
+        velh = -velh
+    return 2.0 * plane - pos, vel, velh
+
+
+def reflect_at(i, x, z, u, w, uh, wh, kind, xlo, xhi, zlo, holes):
+    """Mirror fluid particle i back inside; returns the number of crossings undone."""
+    if kind[i] != FLUID:
+        return 0
+    count = 0
+    if x[i] < xlo:
+        x[i], u[i], uh[i] = mirror(x[i], u[i], uh[i], xlo, 1.0)
+        count += 1
+    elif x[i] > xhi:
+        x[i], u[i], uh[i] = mirror(x[i], u[i], uh[i], xhi, -1.0)
+        count += 1
+    if z[i] < zlo:
+        open_bed = False
+        for k in range(holes.shape[0]):
+            if holes[k, 0] <= x[i] <= holes[k, 1]:
+                open_bed = True
+        if not open_bed:
+            z[i], w[i], wh[i] = mirror(z[i], w[i], wh[i], zlo, 1.0)
+            count += 1
+    return count
+
+
+# ---------------------------------------------------------------- sponge (parts/sponge.py)
+def sponge_at(i, x, u, w, kind, ax, az, x_s, l_s, alpha_s, u_t):
+    if kind[i] == FLUID and x[i] > x_s and x[i] < x_s + l_s:
+        mu = alpha_s * (x[i] - x_s) / l_s
+        ax[i] -= mu * (u[i] - u_t)
+        az[i] -= mu * w[i]
+
+
+# ---------------------------------------------------------------- probes (probes.py)
+def fluid_fraction(px, pz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz, h, mass,
+                   alpha_d):
+    xa, xb, za, zb = cell_window(point_cell(px, pz, x0, z0, inv_s, nx, nz), nx, nz)
+    r2max = 4.0 * h * h
+    s = 0.0
+    for rx in range(xa, xb + 1):
+        j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+        for j in range(j0, j1):
+            if kind[j] != FLUID:
+                continue
+            dx = px - x[j]
+            dz = pz - z[j]
+            r2 = dx * dx + dz * dz
+            if r2 < r2max:
+                s += mass / rho[j] * kernel_w(math.sqrt(r2) / h, alpha_d)
+    return s
+
+
+def gauge_at(g, gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz,
+             h, mass, alpha_d, out):
+    prev = fluid_fraction(gx[g], ztop, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz,
+                          h, mass, alpha_d)
+    zs = math.nan
+    zc = ztop
+    while zc > zbot:
+        zn = zc - dz
+        fn = fluid_fraction(gx[g], zn, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz,
+                            h, mass, alpha_d)
+        if fn >= 0.5:
+            if prev >= 0.5:
+                zs = zc
+            else:
+                zs = zn + dz * (fn - 0.5) / (fn - prev)
+            break
+        prev = fn
+        zc = zn
+    out[g] = zs
+
+
+def point_at(k, px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, nx, nz,
+             h, mass, alpha_d, out_u, out_w, out_p):
+    r2max = 4.0 * h * h
+    xa, xb, za, zb = cell_window(point_cell(px[k], pz[k], x0, z0, inv_s, nx, nz), nx, nz)
+    su = 0.0
+    sw = 0.0
+    sp = 0.0
+    s = 0.0
+    for rx in range(xa, xb + 1):
+        j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+        for j in range(j0, j1):
+            if kind[j] != FLUID:
+                continue
+            dx = px[k] - x[j]
+            dz = pz[k] - z[j]
+            r2 = dx * dx + dz * dz
+            if r2 < r2max:
+                wv = mass / rho[j] * kernel_w(math.sqrt(r2) / h, alpha_d)
+                s += wv
+                su += wv * u[j]
+                sw += wv * w[j]
+                sp += wv * p[j]
+    if s < 0.5:
+        out_u[k] = math.nan
+        out_w[k] = math.nan
+        out_p[k] = math.nan
+    else:
+        out_u[k] = su / s
+        out_w[k] = sw / s
+        out_p[k] = sp / s

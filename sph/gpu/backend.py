@@ -1,0 +1,320 @@
+"""``CudaSimulation``: the simulation with its state on the device (sph/gpu/__init__.py).
+
+The scene is built on the host as for the CPU (particles, parts, the standing wave's start),
+then the state goes to the device once. Each stage of :class:`sph.solver.Simulation` is
+replaced by its kernels; the step's order, the parts' hooks and the time step's rule are the
+base class's. What comes back each step: the two bounds of the time step (and the paddle's
+gauge, one number, when a piston absorbs). The probes, the snapshots and the checkpoints
+read a host copy made when they are due (:meth:`for_probes`), so that a checkpoint holds
+host arrays and resumes on either backend.
+"""
+from __future__ import annotations
+
+import math
+import types
+
+import numpy as np
+from numba import cuda
+
+from ..solver import Simulation, SimulationError
+from . import kernels as K
+
+# what the cuda backend does not run: refused before the run, naming the key
+UNSUPPORTED = {
+    "parts.current": "the current generator's particle recycling",
+    "physics.packing_tau": "the packing relaxation",
+    "physics.packing_surface_tau": "the near-surface packing relaxation",
+}
+
+
+def unsupported(cfg) -> list[str]:
+    out = []
+    if (cfg.get("parts") or {}).get("current"):
+        out.append("parts.current")
+    ph = cfg["physics"]
+    for key in ("packing_tau", "packing_surface_tau"):
+        if float(ph[key]) > 0:
+            out.append(f"physics.{key}")
+    return out
+
+
+_FAMILIES = {}
+
+
+def _family(precision):
+    """The cuda family of a precision, compiled once a process (its kernels compile on
+    their first launch)."""
+    if precision not in _FAMILIES:
+        _FAMILIES[precision] = (K.build(precision) if precision == "float64"
+                                else K.build(precision, kernels=(K.k_rates,)))
+    return _FAMILIES[precision]
+
+
+def _blocks(n):
+    return max(1, (n + K.BLOCK - 1) // K.BLOCK)
+
+
+class DeviceLoops:
+    """The loops the parts call (``sim.loops``), on device arrays; host arrays (a gauge's
+    x, its result) are copied in and out."""
+
+    def __init__(self, fam):
+        self.f = fam
+
+    def sample_gauges(self, gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s,
+                      nx, nz, h, mass, alpha_d, out):
+        d_out = cuda.device_array(out.shape[0], np.float64)
+        self.f.k_gauges[_blocks(gx.shape[0]), K.BLOCK](
+            cuda.to_device(np.ascontiguousarray(gx)), ztop, zbot, dz, x, z, rho, kind,
+            cell_start, x0, z0, inv_s, nx, nz, h, mass, alpha_d, d_out)
+        d_out.copy_to_host(out)
+
+    def sponge_forces(self, x, u, w, kind, ax, az, x_s, l_s, alpha_s, u_t):
+        self.f.k_sponge[_blocks(x.shape[0]), K.BLOCK](x, u, w, kind, ax, az, x_s, l_s,
+                                                      alpha_s, u_t)
+
+
+class HostView:
+    """The host copy the recorder and the parts' samples read (the attributes of a
+    Simulation that they use)."""
+
+    def __init__(self, sim):
+        self.k = sim.k
+        self.cfg = sim.cfg
+        self.t = sim.t
+        self.dt = sim.dt
+        self.step = sim.step
+        self.n = sim.n
+        self.alpha_d = sim.alpha_d
+        self.tank_box = sim.tank_box
+        self.parts = sim.parts
+        self.n_reflected = sim.n_reflected
+        self.S = sim.d_S.copy_to_host()
+        self.p = sim.d_p.copy_to_host()
+        self.kind = sim.d_kind.copy_to_host()
+        self.pid = sim.d_pid.copy_to_host()
+        g = sim.grid
+        self.grid = types.SimpleNamespace(x0=g.x0, z0=g.z0, s=g.s, nx=g.nx, nz=g.nz,
+                                          cell_start=sim.d_cell_start.copy_to_host())
+        self.cell_start = self.grid.cell_start
+        self.loops = sim.cpu_loops
+        self.paddle_u = sim.paddle_u
+        self.paddle_w = sim.paddle_w
+
+
+class CudaSimulation(Simulation):
+    backend = "cuda"
+
+    def __init__(self, cfg: dict):
+        bad = unsupported(cfg)
+        if bad:
+            raise SimulationError(
+                "--backend cuda does not run " + ", ".join(f"{k} ({UNSUPPORTED[k.split('=')[0]]})"
+                                                          for k in bad)
+                + ": run this scene on the cpu backend")
+        super().__init__(cfg)
+        self.adopt()
+
+    def adopt(self):
+        """Compile (or take from memory) the kernels and move the host state to the
+        device: after the build, or after a checkpoint's load."""
+        if "cpu_loops" not in self.__dict__:
+            self.cpu_loops = self.__dict__["loops"]
+        self.fam = _family("float64")
+        self.fam_pairs = _family(self.precision)
+        self.loops = DeviceLoops(self.fam)
+        self.to_device()
+
+    @classmethod
+    def from_cpu(cls, sim):
+        """A CPU Simulation (a checkpoint's) continued on the device."""
+        bad = unsupported(sim.cfg)
+        if bad:
+            raise SimulationError(f"--backend cuda does not run {', '.join(bad)}")
+        sim.__class__ = cls
+        sim.adopt()
+        return sim
+
+    def as_cpu(self):
+        """This simulation (a checkpoint's, host state only) continued on the CPU."""
+        self.__class__ = Simulation
+        self.loops = self.__dict__.pop("cpu_loops", self.__dict__.get("loops"))
+        for k in [k for k in self.__dict__ if k.startswith("d_") or k in ("fam", "fam_pairs")]:
+            del self.__dict__[k]
+        return self
+
+    # ------------------------------------------------------------ state
+    def to_device(self):
+        """Upload the host state (after the build, or a checkpoint's load)."""
+        n = self.n
+        self.d_S = cuda.to_device(self.S)
+        self.d_S2 = cuda.device_array_like(self.d_S)
+        self.d_kind = cuda.to_device(self.kind)
+        self.d_kind2 = cuda.device_array_like(self.d_kind)
+        self.d_pid = cuda.to_device(self.pid)
+        self.d_pid2 = cuda.device_array_like(self.d_pid)
+        self.d_cell = cuda.to_device(self.cell)
+        self.d_cell2 = cuda.device_array_like(self.d_cell)
+        self.d_perm = cuda.device_array(n, np.int64)
+        self.d_count = cuda.device_array(self.grid.ncell + 1, np.int64)
+        self.d_fill = cuda.device_array(self.grid.ncell + 1, np.int64)
+        self.d_cell_start = cuda.to_device(self.grid.cell_start)
+        for name in ("p", "cs", "pr", "irho", "hq", "ax", "az", "drho", "xu", "xw", "mu",
+                     "rho_f"):
+            setattr(self, "d_" + name, cuda.to_device(getattr(self, name)))
+        xs = self.xs if self.xs is not None else np.zeros((2, n))
+        self.d_xs = cuda.to_device(xs)
+        self.d_xs2 = cuda.device_array_like(self.d_xs)
+        self.d_bounds = cuda.device_array(2, np.float64)
+        self.d_reflected = cuda.to_device(np.zeros(1, np.int64))
+        self.d_holes = cuda.to_device(np.ascontiguousarray(self.bed_holes))
+        if self.shifting > 0:
+            self.d_shift_sums = cuda.to_device(self._shift_sums)
+            self.d_shift = cuda.to_device(self._shift)
+
+    def to_host(self):
+        """Copy the device state into the host arrays (a checkpoint pickles those)."""
+        self.S = self.d_S.copy_to_host()
+        self.kind = self.d_kind.copy_to_host()
+        self.pid = self.d_pid.copy_to_host()
+        self.cell = self.d_cell.copy_to_host()
+        self.grid.cell_start = self.d_cell_start.copy_to_host()
+        for name in ("p", "cs", "pr", "irho", "hq", "ax", "az", "drho", "xu", "xw", "mu"):
+            setattr(self, name, getattr(self, "d_" + name).copy_to_host())
+        if self.xs is not None:
+            self.xs = self.d_xs.copy_to_host()
+        self.n_reflected = int(self.d_reflected.copy_to_host()[0])
+
+    def __getstate__(self):
+        """A checkpoint holds the host state of a CPU Simulation: it resumes on either
+        backend."""
+        self.to_host()
+        d = {k: v for k, v in self.__dict__.items()
+             if not k.startswith("d_") and k not in ("fam", "fam_pairs", "loops", "cpu_loops")}
+        return d
+
+    def __setstate__(self, d):
+        from ..core.cpu import F64
+        self.__dict__.update(d)
+        self.__dict__["loops"] = F64   # host state; adopt() moves it to the device
+
+    def for_probes(self):
+        self.n_reflected = int(self.d_reflected.copy_to_host()[0])
+        return HostView(self)
+
+    # the views the parts' hooks read (device arrays)
+    @property
+    def cell_start(self):
+        return self.d_cell_start
+
+    # ------------------------------------------------------------ stages
+    def sort(self):
+        g, f, n = self.grid, self.fam, self.n
+        bn, bc = _blocks(n), _blocks(g.ncell + 1)
+        f.k_fill[bc, K.BLOCK](self.d_count, 0)
+        f.k_fill[bc, K.BLOCK](self.d_fill, 0)
+        f.k_cells[bn, K.BLOCK](self.d_S[0], self.d_S[1], g.x0, g.z0, 1.0 / g.s, g.nx, g.nz,
+                               self.d_cell, self.d_count)
+        f.k_scan[1, K.SCAN_THREADS](self.d_count, self.d_cell_start)
+        f.k_scatter[bn, K.BLOCK](self.d_cell, self.d_cell_start, self.d_fill, self.d_perm)
+        f.k_order_cells[_blocks(g.ncell), K.BLOCK](self.d_perm, self.d_cell_start)
+        f.k_gather_rows[bn, K.BLOCK](self.d_S, self.d_perm, self.d_S2)
+        self.d_S, self.d_S2 = self.d_S2, self.d_S
+        if self.xsph_continuity:
+            f.k_gather_rows[bn, K.BLOCK](self.d_xs, self.d_perm, self.d_xs2)
+            self.d_xs, self.d_xs2 = self.d_xs2, self.d_xs
+        f.k_gather_int[bn, K.BLOCK](self.d_kind, self.d_perm, self.d_kind2)
+        self.d_kind, self.d_kind2 = self.d_kind2, self.d_kind
+        f.k_gather_int[bn, K.BLOCK](self.d_pid, self.d_perm, self.d_pid2)
+        self.d_pid, self.d_pid2 = self.d_pid2, self.d_pid
+        f.k_gather_int[bn, K.BLOCK](self.d_cell, self.d_perm, self.d_cell2)
+        self.d_cell, self.d_cell2 = self.d_cell2, self.d_cell
+
+    def eos(self):
+        k = self.k
+        self.fam.k_eos[_blocks(self.n), K.BLOCK](self.d_S[4], k.rho0, k.c0, self.gz, self.d_p,
+                                                 self.d_cs, self.d_pr, self.d_irho, self.d_hq)
+
+    def wall_pressure(self):
+        g, k, S = self.grid, self.k, self.d_S
+        if self.dt > 0:
+            pax = (self.paddle_u - self._paddle_prev[0]) / self.dt
+            paz = (self.paddle_w - self._paddle_prev[1]) / self.dt
+        else:
+            pax = paz = 0.0
+        self._paddle_prev = (self.paddle_u, self.paddle_w)
+        self.fam.k_wall_pressure[_blocks(self.n), K.BLOCK](
+            S[0], S[1], S[4], self.d_p, self.d_kind, self.d_cell, self.d_cell_start, g.nx,
+            g.nz, k.h, self.alpha_d, k.rho0, k.c0, self.gx, self.gz, pax, paz, self.d_cs,
+            self.d_pr, self.d_irho, self.d_hq)
+
+    def shepard(self):
+        g, k, S, bn = self.grid, self.k, self.d_S, _blocks(self.n)
+        self.fam.k_shepard[bn, K.BLOCK](S[0], S[1], S[4], self.d_kind, self.d_cell,
+                                        self.d_cell_start, g.nx, g.nz, k.h, self.alpha_d,
+                                        self.d_rho_f)
+        self.fam.k_take_density[bn, K.BLOCK](S[4], S[7], self.d_rho_f, self.integrator == "kdk")
+
+    def shift(self):
+        g, k, S, bn = self.grid, self.k, self.d_S, _blocks(self.n)
+        f = self.fam
+        f.k_shift_sums[bn, K.BLOCK](S[0], S[1], S[2], S[3], S[4], self.d_kind, self.d_cell,
+                                    self.d_cell_start, g.nx, g.nz, k.h, k.mass, self.alpha_d,
+                                    self.d_shift_sums)
+        f.k_shift_of[bn, K.BLOCK](S[0], S[1], self.d_kind, self.d_cell, self.d_cell_start,
+                                  g.nx, g.nz, k.h, k.dp, self.shifting, self.d_shift_sums,
+                                  self.d_shift)
+        f.k_shift_apply[bn, K.BLOCK](S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7],
+                                     self.d_shift_sums, self.d_shift)
+
+    def relax_packing(self, elapsed):   # refused in __init__ (unsupported)
+        raise SimulationError("the packing relaxation is not on the cuda backend")
+
+    def rates(self):
+        g, k, S = self.grid, self.k, self.d_S
+        self.fam_pairs.k_rates[_blocks(self.n), K.BLOCK](
+            S[0], S[1], S[2], S[3], S[4], self.d_pr, self.d_cs, self.d_irho, self.d_hq,
+            self.d_kind, self.d_cell, self.d_cell_start, g.nx, g.nz, k.h, k.mass, k.alpha,
+            self.alpha_wall, k.eps, self.alpha_d, self.delta, k.c0, self.d_xs[0],
+            self.d_xs[1], self.d_ax, self.d_az, self.d_drho, self.d_xu, self.d_xw, self.d_mu)
+
+    def step_bounds(self):
+        self.fam.k_fill[1, K.BLOCK](self.d_bounds, 0.0)
+        self.fam.k_bounds[_blocks(self.n), K.BLOCK](self.d_ax, self.d_az, self.d_mu,
+                                                    self.d_kind, self.gx, self.gz,
+                                                    self.d_bounds)
+        a2, m = self.d_bounds.copy_to_host()
+        return math.sqrt(a2), m
+
+    def update(self, dt, euler):
+        k, S, f, bn = self.k, self.d_S, self.fam, _blocks(self.n)
+        args = (S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], self.d_kind, self.d_ax,
+                self.d_az, self.d_drho, self.d_xu, self.d_xw, dt)
+        if self.integrator == "kdk":
+            f.k_kdk[bn, K.BLOCK](*args, self.dt, self.gx, self.gz, k.rho0, self.paddle_u,
+                                 self.paddle_w)
+        else:
+            f.k_verlet[bn, K.BLOCK](*args, euler or self.step == 0, self.gx, self.gz, k.rho0,
+                                    self.paddle_u, self.paddle_w)
+        if self.xsph_continuity:
+            f.k_copy[bn, K.BLOCK](self.d_xu, self.d_xs[0])
+            f.k_copy[bn, K.BLOCK](self.d_xw, self.d_xs[1])
+        if self.reflect:
+            f.k_reflect[bn, K.BLOCK](S[0], S[1], S[2], S[3], S[5], S[6], self.d_kind,
+                                     *self.reflect_box, self.d_holes, self.d_reflected)
+
+
+def _device_attr(name):
+    def get(self):
+        return self.__dict__["d_" + name] if "d_" + name in self.__dict__ else \
+            self.__dict__[name]
+
+    def set_(self, v):
+        self.__dict__[name] = v
+    return property(get, set_)
+
+
+# while the state is on the device, the names the parts' hooks use are its device arrays
+for _name in ("S", "kind", "ax", "az", "p"):
+    setattr(CudaSimulation, _name, _device_attr(_name))
+del _name

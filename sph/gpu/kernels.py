@@ -1,0 +1,259 @@
+"""The cuda backend's kernels: one thread a particle (or a cell, or a gauge), each calling a
+body of the one source (``sph/core/physics.py``), compiled by
+:func:`sph.core.build.family` with ``cuda.jit``.
+
+The cell list is a counting sort on the device: the cells' counts by atomic adds, their
+prefix sum in one block, the particles scattered into their cells by atomic offsets, then
+each cell's few particles put back in the order of their index, so that the order is the
+CPU's stable counting sort's, whatever order the atomics ran in (the pair sums then come
+out in the CPU gather pass's order).
+"""
+from __future__ import annotations
+
+import math  # noqa: F401  (in the families' globals)
+
+from numba import cuda, float64, int64
+
+from ..core.build import family, physics_functions
+
+BLOCK = 256        # threads a block of every particle kernel
+SCAN_THREADS = 256
+
+
+def k_fill(a, v):
+    i = cuda.grid(1)
+    if i < a.shape[0]:
+        a[i] = v
+
+
+def k_cells(x, z, x0, z0, inv_s, nx, nz, cell, count):
+    i = cuda.grid(1)
+    if i < x.shape[0]:
+        c = point_cell(x[i], z[i], x0, z0, inv_s, nx, nz)  # noqa: F821
+        cell[i] = c
+        cuda.atomic.add(count, c + 1, 1)
+
+
+def k_scan(count, cell_start):
+    """cell_start[c] = sum of count[0..c] (count[0] = 0): the inclusive prefix sum, in one
+    block of SCAN_THREADS threads, each over a contiguous chunk."""
+    part = cuda.shared.array(SCAN_THREADS, dtype=int64)
+    t = cuda.threadIdx.x
+    m = count.shape[0]
+    chunk = (m + SCAN_THREADS - 1) // SCAN_THREADS
+    a = t * chunk
+    b = min(a + chunk, m)
+    s = 0
+    for c in range(a, b):
+        s += count[c]
+    part[t] = s
+    cuda.syncthreads()
+    if t == 0:
+        acc = 0
+        for k in range(SCAN_THREADS):
+            v = part[k]
+            part[k] = acc
+            acc += v
+    cuda.syncthreads()
+    s = part[t]
+    for c in range(a, b):
+        s += count[c]
+        cell_start[c] = s
+
+
+def k_scatter(cell, cell_start, fill, perm):
+    i = cuda.grid(1)
+    if i < cell.shape[0]:
+        c = cell[i]
+        k = cuda.atomic.add(fill, c, 1)
+        perm[cell_start[c] + k] = i
+
+
+def k_order_cells(perm, cell_start):
+    """Each cell's particles in the order of their index (insertion sort; a cell holds a
+    few), so that perm is the stable counting sort's."""
+    c = cuda.grid(1)
+    if c < cell_start.shape[0] - 1:
+        a = cell_start[c]
+        b = cell_start[c + 1]
+        for k in range(a + 1, b):
+            v = perm[k]
+            j = k - 1
+            while j >= a and perm[j] > v:
+                perm[j + 1] = perm[j]
+                j -= 1
+            perm[j + 1] = v
+
+
+def k_gather_rows(src, perm, dst):
+    k = cuda.grid(1)
+    if k < perm.shape[0]:
+        j = perm[k]
+        for f in range(src.shape[0]):
+            dst[f, k] = src[f, j]
+
+
+def k_gather_int(src, perm, dst):
+    k = cuda.grid(1)
+    if k < perm.shape[0]:
+        dst[k] = src[perm[k]]
+
+
+def k_eos(rho, rho0, c0, gz, p, cs, pr, irho, hq):
+    i = cuda.grid(1)
+    if i < rho.shape[0]:
+        eos_at(i, rho, rho0, c0, gz, p, cs, pr, irho, hq)  # noqa: F821
+
+
+def k_wall_pressure(x, z, rho, p, kind, cell, cell_start, nx, nz, h, alpha_d, rho0, c0, gx,
+                    gz, paddle_ax, paddle_az, cs, pr, irho, hq):
+    i = cuda.grid(1)
+    if i < x.shape[0]:
+        wall_pressure_at(i, x, z, rho, p, kind, cell, cell_start, nx, nz, h, alpha_d,  # noqa: F821
+                         rho0, c0, gx, gz, paddle_ax, paddle_az, cs, pr, irho, hq)
+
+
+def k_shepard(x, z, rho, kind, cell, cell_start, nx, nz, h, alpha_d, out):
+    i = cuda.grid(1)
+    if i < x.shape[0]:
+        shepard_at(i, x, z, rho, kind, cell, cell_start, nx, nz, h, alpha_d, out)  # noqa: F821
+
+
+def k_take_density(rho, rhoh, rho_f, kdk):
+    """rho <- the filtered density; the kdk half-step density shifted by as much."""
+    i = cuda.grid(1)
+    if i < rho.shape[0]:
+        if kdk:
+            rhoh[i] += rho_f[i] - rho[i]
+        rho[i] = rho_f[i]
+
+
+def k_shift_sums(x, z, u, w, rho, kind, cell, cell_start, nx, nz, h, mass, alpha_d, out):
+    i = cuda.grid(1)
+    if i < x.shape[0]:
+        shift_sums_at(i, x, z, u, w, rho, kind, cell, cell_start, nx, nz, h, mass,  # noqa: F821
+                      alpha_d, out)
+
+
+def k_shift_of(x, z, kind, cell, cell_start, nx, nz, h, dp, a, sums, shift):
+    i = cuda.grid(1)
+    if i < x.shape[0]:
+        shift_of_at(i, x, z, kind, cell, cell_start, nx, nz, h, dp, a, sums, shift)  # noqa: F821
+
+
+def k_shift_apply(x, z, u, w, rho, uh, wh, rhoh, sums, shift):
+    i = cuda.grid(1)
+    if i < x.shape[0]:
+        shift_apply_at(i, x, z, u, w, rho, uh, wh, rhoh, sums, shift)  # noqa: F821
+
+
+def k_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz, h, mass,
+            alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw, ax, az, drho, xu, xw,
+            mu_max):
+    i = cuda.grid(1)
+    if i < x.shape[0]:
+        rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz,  # noqa: F821
+                 h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
+                 ax, az, drho, xu, xw, mu_max)
+
+
+def k_bounds(ax, az, mu_max, kind, gx, gz, out):
+    """out[0] = max |a + g|^2, out[1] = max mu over fluid: a block's maximum in shared
+    memory, then one atomic max a block."""
+    sa = cuda.shared.array(BLOCK, dtype=float64)
+    sm = cuda.shared.array(BLOCK, dtype=float64)
+    t = cuda.threadIdx.x
+    i = cuda.grid(1)
+    a = 0.0
+    m = 0.0
+    if i < ax.shape[0] and kind[i] == FLUID:  # noqa: F821
+        a = accel2(ax[i], az[i], gx, gz)  # noqa: F821
+        m = mu_max[i]
+    sa[t] = a
+    sm[t] = m
+    cuda.syncthreads()
+    s = BLOCK // 2
+    while s > 0:
+        if t < s:
+            if sa[t + s] > sa[t]:
+                sa[t] = sa[t + s]
+            if sm[t + s] > sm[t]:
+                sm[t] = sm[t + s]
+        cuda.syncthreads()
+        s //= 2
+    if t == 0:
+        cuda.atomic.max(out, 0, sa[0])
+        cuda.atomic.max(out, 1, sm[0])
+
+
+def k_kdk(x, z, u, w, rho, uh, wh, rhoh, kind, ax, az, drho, xu, xw, dt, dt_prev, gx, gz,
+          rho0, paddle_u, paddle_w):
+    i = cuda.grid(1)
+    if i < x.shape[0]:
+        kdk_at(i, x, z, u, w, rho, uh, wh, rhoh, kind, ax, az, drho, xu, xw,  # noqa: F821
+               dt, dt_prev, gx, gz, rho0, paddle_u, paddle_w)
+
+
+def k_verlet(x, z, u, w, rho, up, wp, rhop, kind, ax, az, drho, xu, xw, dt, euler, gx, gz,
+             rho0, paddle_u, paddle_w):
+    i = cuda.grid(1)
+    if i < x.shape[0]:
+        verlet_at(i, x, z, u, w, rho, up, wp, rhop, kind, ax, az, drho, xu, xw,  # noqa: F821
+                  dt, euler, gx, gz, rho0, paddle_u, paddle_w)
+
+
+def k_copy(src, dst):
+    i = cuda.grid(1)
+    if i < src.shape[0]:
+        dst[i] = src[i]
+
+
+def k_reflect(x, z, u, w, uh, wh, kind, xlo, xhi, zlo, holes, count):
+    i = cuda.grid(1)
+    if i < x.shape[0]:
+        c = reflect_at(i, x, z, u, w, uh, wh, kind, xlo, xhi, zlo, holes)  # noqa: F821
+        if c > 0:
+            cuda.atomic.add(count, 0, c)
+
+
+def k_sponge(x, u, w, kind, ax, az, x_s, l_s, alpha_s, u_t):
+    i = cuda.grid(1)
+    if i < x.shape[0]:
+        sponge_at(i, x, u, w, kind, ax, az, x_s, l_s, alpha_s, u_t)  # noqa: F821
+
+
+def k_gauges(gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz, h,
+             mass, alpha_d, out):
+    g = cuda.grid(1)
+    if g < gx.shape[0]:
+        gauge_at(g, gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx,  # noqa: F821
+                 nz, h, mass, alpha_d, out)
+
+
+def k_points(px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, nx, nz, h, mass,
+             alpha_d, out_u, out_w, out_p):
+    k = cuda.grid(1)
+    if k < px.shape[0]:
+        point_at(k, px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, nx, nz,  # noqa: F821
+                 h, mass, alpha_d, out_u, out_w, out_p)
+
+
+KERNELS = (k_fill, k_cells, k_scan, k_scatter, k_order_cells, k_gather_rows, k_gather_int,
+           k_eos, k_wall_pressure, k_shepard, k_take_density, k_shift_sums, k_shift_of,
+           k_shift_apply, k_rates, k_bounds, k_kdk, k_verlet, k_copy, k_reflect, k_sponge,
+           k_gauges, k_points)
+PAIR_KERNELS = ("k_rates",)
+
+
+def _device(fn):
+    return cuda.jit(device=True)(fn)
+
+
+def build(precision: str = "float64", kernel_jit=None, kernels=KERNELS):
+    """The cuda family: the one source as device functions, the kernels as kernels.
+    ``kernel_jit``: how a kernel is compiled (default ``cuda.jit``; the compile check
+    passes its own, to get each kernel's PTX without a device)."""
+    kj = kernel_jit or cuda.jit
+    funcs = [(fn, _device) for fn in physics_functions()]
+    funcs += [(fn, kj) for fn in kernels]
+    return family(funcs, f"cuda_{precision}", precision)
