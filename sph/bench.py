@@ -19,7 +19,7 @@ from ._numba import njit_parallel, prange
 
 
 def tank_config(n_target: int, h_over_dp: float, dp: float = 0.01,
-                pair_pass: str = "symmetric") -> dict:
+                pair_pass: str = "symmetric", precision: str = "float64") -> dict:
     from .config import validate
     # fluid (4 d/dp)(d/dp) plus walls ~ nl (6 d/dp): solve for d
     nl = math.ceil(2 * h_over_dp - 1e-9)
@@ -29,7 +29,7 @@ def tank_config(n_target: int, h_over_dp: float, dp: float = 0.01,
     return validate({
         "name": f"bench_{n_target}",
         "resolution": {"dp": dp},
-        "physics": {"h_over_dp": h_over_dp, "pair_pass": pair_pass},
+        "physics": {"h_over_dp": h_over_dp, "pair_pass": pair_pass, "precision": precision},
         "tank": {"length": round(4 * d / dp) * dp, "height": d},
         "fluid": {"depth": d},
         "run": {"t_end": 1.0e3, "progress_every": 0.0},
@@ -101,7 +101,7 @@ def time_reference(sim, steps: int) -> float:
     k, sg = sim.k, sim.grid
     # the reference's own grid: cells of side 2h, 3 x 3 window (the textbook cell list)
     g = Grid(sg.x0, sg.z0, sg.x0 + sg.nx * sg.s, sg.z0 + sg.nz * sg.s, 2.0 * k.h)
-    S = sim.S[:5].copy()
+    S = (sim.for_probes().S if sim.backend != "cpu" else sim.S)[:5].copy()
     S2 = np.empty_like(S)
     cell = np.empty(sim.n, np.int64)
     perm = np.empty(sim.n, np.int64)
@@ -133,7 +133,24 @@ def time_steps(sim, steps: int) -> float:
         sim.sort()
         euler = sim.advance()
         sim.integrate(euler)
+    sync = getattr(sim, "synchronize", None)
+    if sync is not None:   # the cuda backend: wait for the device's last kernels
+        sync()
     return time.perf_counter() - t0
+
+
+def simulation_class(backend: str):
+    """The Simulation class of ``bench --backend``, refused as ``run --backend`` refuses it."""
+    from .solver import Simulation
+    if backend == "cpu":
+        return Simulation
+    from .gpu import BackendError, require
+    try:
+        require()
+    except BackendError as e:
+        raise SystemExit(f"bench: {e}") from None
+    from .gpu.backend import CudaSimulation
+    return CudaSimulation
 
 
 def against(a) -> int:
@@ -207,7 +224,7 @@ def main(a) -> int:
             raise SystemExit("bench --against needs --scene")
         return against(a)
     from ._numba import set_threads
-    from .solver import Simulation
+    Simulation = simulation_class(getattr(a, "backend", "cpu"))
     threads = set_threads(a.threads)
     sizes = [int(float(s)) for s in str(a.particles).split(",") if s.strip()]
     if a.scene:
@@ -215,6 +232,7 @@ def main(a) -> int:
     rows = []
     what = (f"scene {a.scene} at dp = {a.dp} m (its own h/dp)" if a.scene
             else f"still-water tank, h/dp = {a.h_over_dp}")
+    what += f", backend {Simulation.backend}"
     print(f"# sph bench: {what}, {threads} thread(s), "
           f"{a.steps} steps x {a.repeats} repeats (median)", flush=True)
     print(f"{'particles':>10} {'h/dp':>6} {'threads':>7} {'steps':>6} "
@@ -225,7 +243,8 @@ def main(a) -> int:
         if a.scene:
             sim = Simulation(_scene_config(a, "symmetric"))
         else:
-            sim = Simulation(tank_config(n, a.h_over_dp))
+            sim = Simulation(tank_config(n, a.h_over_dp, precision=getattr(a, "precision",
+                                                                         "float64")))
         time_steps(sim, 5)  # compile and settle
         time_reference(sim, 2)
         sim_s = None
@@ -250,6 +269,7 @@ def main(a) -> int:
         ref_rate = sim.n * a.steps / statistics.median(refs)
         mem = sum(v.nbytes for v in vars(sim).values() if hasattr(v, "nbytes"))
         row = {"particles": sim.n, "h_over_dp": a.h_over_dp, "threads": threads,
+               "backend": sim.backend, "precision": sim.precision,
                "steps": a.steps, "particle_steps_per_s": rate,
                "force_evaluations_per_step": 1, "wall_s_median": wall,
                "wall_s_all": walls, "bytes_per_particle": mem / sim.n,

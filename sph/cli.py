@@ -232,6 +232,11 @@ def parser() -> argparse.ArgumentParser:
                    help="comma-separated particle counts")
     b.add_argument("--h-over-dp", type=float, default=1.414)
     b.add_argument("--threads", type=int, default=None)
+    b.add_argument("--backend", choices=("cpu", "cuda"), default="cpu",
+                   help="time the cpu or the cuda backend (the reference loop stays on the "
+                        "CPU)")
+    b.add_argument("--precision", choices=("float64", "mixed"), default="float64",
+                   help="physics.precision of the still-water tank")
     b.add_argument("--steps", type=int, default=200)
     b.add_argument("--repeats", type=int, default=3, help="timed repeats (median reported)")
     b.add_argument("--json", help="write the results to this JSON file")

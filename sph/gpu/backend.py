@@ -202,6 +202,9 @@ class CudaSimulation(Simulation):
         self.n_reflected = int(self.d_reflected.copy_to_host()[0])
         return HostView(self)
 
+    def synchronize(self):
+        cuda.synchronize()
+
     # the views the parts' hooks read (device arrays)
     @property
     def cell_start(self):

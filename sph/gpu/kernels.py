@@ -10,14 +10,12 @@ out in the CPU gather pass's order).
 """
 from __future__ import annotations
 
-import math  # noqa: F401  (in the families' globals)
-
 from numba import cuda, float64, int64
 
 from ..core.build import family, physics_functions
 
 BLOCK = 256        # threads a block of every particle kernel
-SCAN_THREADS = 256
+SCAN_THREADS = 1024
 
 
 def k_fill(a, v):
@@ -230,18 +228,10 @@ def k_gauges(gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx,
                  nz, h, mass, alpha_d, out)
 
 
-def k_points(px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, nx, nz, h, mass,
-             alpha_d, out_u, out_w, out_p):
-    k = cuda.grid(1)
-    if k < px.shape[0]:
-        point_at(k, px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, nx, nz,  # noqa: F821
-                 h, mass, alpha_d, out_u, out_w, out_p)
-
-
 KERNELS = (k_fill, k_cells, k_scan, k_scatter, k_order_cells, k_gather_rows, k_gather_int,
            k_eos, k_wall_pressure, k_shepard, k_take_density, k_shift_sums, k_shift_of,
            k_shift_apply, k_rates, k_bounds, k_kdk, k_verlet, k_copy, k_reflect, k_sponge,
-           k_gauges, k_points)
+           k_gauges)
 PAIR_KERNELS = ("k_rates",)
 
 

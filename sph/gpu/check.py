@@ -1,0 +1,228 @@
+"""Checks of the cuda backend that need no device (docs/notes/gpu.md).
+
+:func:`signatures` runs a few steps of :class:`~sph.gpu.backend.CudaSimulation` with the
+device replaced by host arrays and the kernels by recorders: nothing is computed, but every
+kernel the backend launches is seen with the argument types it is launched with.
+
+:func:`compile_table` compiles each of those kernels to PTX for each target
+(``numba.cuda.compile_ptx``) and assembles it with ``ptxas -v`` from the
+``nvidia-cuda-nvcc`` wheel: registers, spills, stack and the occupancy the registers allow
+at the backend's block size. Numba asks the current device for its compute capability when
+it compiles a device function; with no device, :func:`_no_device` answers with the target's.
+"""
+from __future__ import annotations
+
+import contextlib
+import glob
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import types
+
+import numpy as np
+
+TARGETS = ((8, 0), (9, 0))
+PRECISIONS = ("float64", "mixed")
+# the scenes whose runs launch every kernel between them (dynamic and extrapolated walls,
+# shifting, the Shepard filter, XSPH continuity, both integrators, piston and sponge)
+SCENES = (
+    ("config/scenes/wave_alone.yaml", 0.02,
+     ["physics.wall_boundary=extrapolated", "physics.shifting=0.05", "physics.shepard_every=1",
+      "physics.xsph_continuity=true"]),
+    ("config/scenes/still_water.yaml", 0.04, ["physics.integrator=verlet"]),
+)
+# per SM, for sm_80 and sm_90 alike: registers, threads, blocks; registers are allocated to
+# a warp in units of 256
+SM = {"registers": 65536, "threads": 2048, "blocks": 32, "reg_unit": 256}
+
+
+class _HostArray(np.ndarray):
+    """A host array standing in for a device array."""
+
+    def copy_to_host(self, out=None):
+        if out is not None:
+            out[...] = self
+            return out
+        return np.array(self)
+
+
+def _fake_cuda():
+    def to_device(a):
+        return np.array(a).view(_HostArray)
+
+    def device_array(shape, dtype=np.float64):
+        return np.zeros(shape, dtype).view(_HostArray)
+
+    def device_array_like(a):
+        return np.zeros_like(np.asarray(a)).view(_HostArray)
+    return types.SimpleNamespace(to_device=to_device, device_array=device_array,
+                                 device_array_like=device_array_like)
+
+
+def _typeof(a):
+    import numba
+    if isinstance(a, np.ndarray):
+        return numba.typeof(np.asarray(a))
+    return numba.typeof(a)
+
+
+class _Recorder:
+    def __init__(self, fn, seen, log=None):
+        self.fn = fn
+        self.seen = seen
+        self.log = log
+
+    def __getitem__(self, config):
+        def launch(*args):
+            self.seen.setdefault(self.fn.__name__, set()).add(tuple(_typeof(a) for a in args))
+            if self.log is not None:
+                self.log.append((self.fn.__name__, args))
+        return launch
+
+
+def step_launches(scene="config/scenes/wave_alone.yaml", dp=0.02, sets=(), root="."):
+    """The kernels one step of a scene launches (after its first), with the bytes a
+    particle each one's array arguments hold: (name, bytes a particle) per launch."""
+    from ..config import load_scene
+    from . import backend as B
+    from . import kernels as K
+    log = []
+    saved = B.cuda, dict(B._FAMILIES)
+    B.cuda = _fake_cuda()
+    B._FAMILIES.clear()
+    B._FAMILIES["float64"] = K.build("float64", kernel_jit=lambda fn: _Recorder(fn, {}, log))
+    try:
+        cfg = load_scene(os.path.join(root, scene), list(sets),
+                         **{"resolution.dp": dp, "run.progress_every": 0.0})
+        sim = B.CudaSimulation(cfg)
+        for step in range(2):
+            del log[:]
+            sim.sort()
+            euler = sim.advance()
+            sim.integrate(euler)
+    finally:
+        B.cuda = saved[0]
+        B._FAMILIES.clear()
+        B._FAMILIES.update(saved[1])
+    out = []
+    for name, args in log:
+        b = 0
+        for a in args:
+            a = np.asarray(a) if isinstance(a, np.ndarray) else None
+            if a is not None and a.shape and a.shape[-1] == sim.n:
+                b += a.itemsize * (a.shape[0] if a.ndim == 2 else 1)
+        out.append((name, b))
+    return out
+
+
+def signatures(root=".", steps=3):
+    """{kernel name: {argument types, ...}} of every kernel the backend launches."""
+    from ..config import load_scene
+    from . import backend as B
+    from . import kernels as K
+    seen = {}
+    fake = _fake_cuda()
+    saved = B.cuda, dict(B._FAMILIES)
+    B.cuda = fake
+    B._FAMILIES.clear()
+    for prec in PRECISIONS:
+        B._FAMILIES[prec] = K.build(prec, kernel_jit=lambda fn: _Recorder(fn, seen),
+                                    kernels=K.KERNELS if prec == "float64" else (K.k_rates,))
+    try:
+        for scene, dp, sets in SCENES:
+            for prec in PRECISIONS:
+                cfg = load_scene(os.path.join(root, scene),
+                                 [*sets, f"physics.precision={prec}"],
+                                 **{"resolution.dp": dp, "run.progress_every": 0.0})
+                sim = B.CudaSimulation(cfg)
+                for _ in range(steps):
+                    sim.sort()
+                    euler = sim.advance()
+                    sim.integrate(euler)
+    finally:
+        B.cuda = saved[0]
+        B._FAMILIES.clear()
+        B._FAMILIES.update(saved[1])
+    return seen
+
+
+@contextlib.contextmanager
+def _no_device(cc):
+    import numba.cuda.dispatcher as cd
+    real = cd.get_current_device
+    cd.get_current_device = lambda: types.SimpleNamespace(compute_capability=cc)
+    try:
+        yield
+    finally:
+        cd.get_current_device = real
+
+
+def ptxas() -> str:
+    """The ptxas of the nvidia-cuda-nvcc wheel (or on PATH)."""
+    for base in sys.path:
+        for p in glob.glob(os.path.join(base, "nvidia", "cuda_nvcc", "bin", "ptxas")):
+            return p
+    from shutil import which
+    p = which("ptxas")
+    if p is None:
+        raise FileNotFoundError("ptxas not found: install the cuda extra (pip install -e "
+                                "\".[cuda]\", which brings the nvidia-cuda-nvcc wheel)")
+    return p
+
+
+_RE = {
+    "registers": re.compile(r"Used (\d+) registers"),
+    "spill_stores": re.compile(r"(\d+) bytes spill stores"),
+    "spill_loads": re.compile(r"(\d+) bytes spill loads"),
+    "stack": re.compile(r"(\d+) bytes stack frame"),
+}
+
+
+def occupancy(registers: int, block: int) -> float:
+    """Resident warps over the SM's most (64) that ``registers`` a thread allow at this
+    block size (registers alone: shared memory is not what limits these kernels)."""
+    warps_block = (block + 31) // 32
+    per_warp = -(-registers * 32 // SM["reg_unit"]) * SM["reg_unit"]
+    blocks = min(SM["registers"] // (per_warp * warps_block), SM["blocks"],
+                 SM["threads"] // block)
+    return blocks * warps_block / (SM["threads"] // 32)
+
+
+def compile_table(seen=None, targets=TARGETS, root="."):
+    """A row per (kernel, precision, target): registers, spills, stack, occupancy, and the
+    PTX's float32 and float64 instruction counts."""
+    from numba import cuda
+
+    from . import kernels as K
+    seen = seen if seen is not None else signatures(root)
+    exe = ptxas()
+    rows = []
+    fams = {p: K.build(p, kernel_jit=lambda fn: fn) for p in PRECISIONS}
+    with tempfile.TemporaryDirectory() as tmp:
+        for name in sorted(seen):
+            for prec in PRECISIONS:
+                if prec != "float64" and name not in K.PAIR_KERNELS:
+                    continue
+                for cc in targets:
+                    for sig in sorted(seen[name], key=str):
+                        with _no_device(cc):
+                            ptx, _ = cuda.compile_ptx(getattr(fams[prec], name), sig, cc=cc)
+                        f = os.path.join(tmp, f"{name}.ptx")
+                        with open(f, "w") as fh:
+                            fh.write(ptx)
+                        arch = f"sm_{cc[0]}{cc[1]}"
+                        res = subprocess.run([exe, "-v", f"-arch={arch}", f, "-o",
+                                              f + ".cubin"], capture_output=True, text=True)
+                        if res.returncode != 0:
+                            raise RuntimeError(f"ptxas failed on {name} ({prec}, {arch}): "
+                                               f"{res.stderr}")
+                        info = {k: int(r.search(res.stderr).group(1)) if r.search(res.stderr)
+                                else 0 for k, r in _RE.items()}
+                        rows.append({"kernel": name, "precision": prec, "target": arch,
+                                     "signature": str(sig), **info,
+                                     "occupancy": occupancy(info["registers"], K.BLOCK),
+                                     "ptx_f32_ops": len(re.findall(r"\.f32\b", ptx)),
+                                     "ptx_f64_ops": len(re.findall(r"\.f64\b", ptx))})
+    return rows
