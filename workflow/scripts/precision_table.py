@@ -18,11 +18,14 @@ sys.path.insert(0, str(ROOT))
 
 BEGIN = "<!-- generated:precision begin (workflow/scripts/precision_table.py; do not edit) -->"
 END = "<!-- generated:precision end -->"
-METRICS = [("H_rel_error", "H at 3L"), ("L_rel_error", "L"), ("Kr", "K_r"),
-           ("u_crest_nrmse", "u crest"), ("u_trough_nrmse", "u trough"),
-           ("u_mean_nrmse", "u mean"), ("stroke_rel_to_law", "stroke / law"),
+# the tier's criteria for a wave scene (config/criteria.yaml), then the factors of H at 3L
+CRITERIA = [("H_rel_error", "H at 3L"), ("L_rel_error", "L"), ("Kr", "K_r"),
+            ("u_crest_nrmse", "u crest"), ("u_trough_nrmse", "u trough"),
+            ("u_mean_nrmse", "u mean")]
+FACTORS = [("stroke_rel_to_law", "stroke / law"),
            ("H_still_rel_error", "H_still / linear for the stroke"),
            ("decay_per_wavelength", "decay per L")]
+METRICS = CRITERIA + FACTORS
 
 
 def metrics(run: Path) -> dict:
@@ -48,13 +51,17 @@ def table(a: dict, b: dict) -> str:
     lines = [f"`{a['scene']}` at dp = {a['dp']:g} m, {a['steps']} and {b['steps']} steps, "
              f"engine `{a['engine']}` and `{b['engine']}` (CPU backend):", "",
              "| metric | float64 | mixed | mixed − float64 [points] |", "|---|---:|---:|---:|"]
-    worst = 0.0
-    for key, name in METRICS:
-        va, vb = float(a[key]), float(b[key])
-        worst = max(worst, abs(vb - va) * 100)
-        lines.append(f"| {name} | {100 * va:.3f} % | {100 * vb:.3f} % | "
-                     f"{100 * (vb - va):+.3f} |")
-    lines += ["", f"Largest difference: {worst:.3f} points."]
+    worst = {"criteria": 0.0, "factors": 0.0}
+    for group, rows in (("criteria", CRITERIA), ("factors", FACTORS)):
+        for key, name in rows:
+            va, vb = float(a[key]), float(b[key])
+            worst[group] = max(worst[group], abs(vb - va) * 100)
+            lines.append(f"| {name}{'' if group == 'criteria' else ' (factor)'} | "
+                         f"{100 * va:.3f} % | {100 * vb:.3f} % | {100 * (vb - va):+.3f} |")
+    lines += ["", f"Largest difference: {worst['criteria']:.3f} points over the tier's "
+              f"criteria, {worst['factors']:.3f} over the factors of H at 3L. Wall time "
+              f"{a['wall_s']:.0f} s and {b['wall_s']:.0f} s on 2 threads (a machine shared with "
+              f"other work: not a benchmark)."]
     return "\n".join(lines)
 
 
