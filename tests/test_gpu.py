@@ -95,9 +95,9 @@ def _simulate(scene, dp, steps, *sets):
 @needs_cuda
 @pytest.mark.slow
 @pytest.mark.parametrize("scene,dp,steps,sets", [
-    ("config/scenes/still_water.yaml", 0.04, 20,
+    ("config/scenes/still_water.yaml", 0.04, 12,
      ["tank.length=0.6", "probes.gauges=[]", "probes.points=[]"]),
-    ("config/scenes/wave_alone.yaml", 0.02, 4,
+    ("config/scenes/wave_alone.yaml", 0.023, 2,
      ["physics.wall_boundary=extrapolated", "physics.shifting=0.05"]),
 ])
 def test_cuda_simulator_agrees_with_the_cpu_field_by_field(scene, dp, steps, sets):

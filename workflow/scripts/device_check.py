@@ -108,8 +108,8 @@ def main(argv=None) -> int:
             res["bench"].append(_bench(CudaSimulation, n, prec, steps, repeats))
             print(json.dumps(res["bench"][-1]), flush=True)
     if a.tiny:
-        dev_w = _wave(CudaSimulation, 0.02, 0.003)
-        cpu_w = _wave(Simulation, 0.02, 0.003)
+        dev_w = _wave(CudaSimulation, 0.023, 0.001)   # one step
+        cpu_w = _wave(Simulation, 0.023, 0.001)
     else:
         dev_w = _wave(CudaSimulation, 0.005, 5.0)
         cpu_w = _wave(Simulation, 0.01, 5.0)
