@@ -121,10 +121,12 @@ def test_the_manifest_check_fails_after_an_engine_edit(tmp_path):
     sph = tmp_path / "sph"
     shutil.copytree(ROOT / "sph", sph, ignore=shutil.ignore_patterns("__pycache__"))
     man = ROOT / "docs" / "validation" / "tier" / "MANIFEST.json"
-    kernel = sph / "core" / "kernel.py"
+    kernel = sph / "core" / "physics.py"   # the one source of the kernel and the pair terms
     kernel.write_text(kernel.read_text() + "\n# a comment is not code\n")
     assert _engine_mismatch(man, root=sph) == _engine_mismatch(man)
-    kernel.write_text(kernel.read_text().replace("return 0.0", "return 1e-30", 1))
+    src = kernel.read_text()
+    assert "return F(0.0)" in src
+    kernel.write_text(src.replace("return F(0.0)", "return F(1e-30)", 1))
     msg = _engine_mismatch(man, root=sph)
     assert msg is not None and REPUBLISH in msg
 
