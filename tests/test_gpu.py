@@ -126,26 +126,28 @@ sys.exit(main(["run", "config/scenes/still_water.yaml", "--out", sys.argv[1], "-
     assert not out.exists()
 
 
+def _refused_cuda_run(tmp_path, scene, simulator):
+    """``run SCENE --backend cuda`` in a subprocess: its stderr; it must exit 2 with no
+    output folder made."""
+    out = tmp_path / "run"
+    res = _run("import sys\nfrom sph.cli import main\nsys.exit(main(['run', %r, '--out', %r, "
+               "'--dp', '0.04', '--t-end', '0.01', '--backend', 'cuda']))" % (scene, str(out)),
+               {"NUMBA_ENABLE_CUDASIM": "1" if simulator else "0"})
+    assert res.returncode == 2, res.stdout + res.stderr
+    assert not out.exists()
+    return res.stderr
+
+
 @needs_cuda
 def test_backend_cuda_without_a_device_is_refused_before_any_output(tmp_path):
-    out = tmp_path / "run"
-    res = _run("import sys\nfrom sph.cli import main\nsys.exit(main(['run', "
-               "'config/scenes/still_water.yaml', '--out', %r, '--dp', '0.04', '--t-end', "
-               "'0.01', '--backend', 'cuda']))" % str(out), {"NUMBA_ENABLE_CUDASIM": "0"})
-    assert res.returncode == 2, res.stdout + res.stderr
-    assert "no CUDA device" in res.stderr
-    assert not out.exists()
+    assert "no CUDA device" in _refused_cuda_run(tmp_path, "config/scenes/still_water.yaml",
+                                                 simulator=False)
 
 
 @needs_cuda
 def test_a_scene_the_cuda_backend_does_not_run_is_refused_naming_the_key(tmp_path):
-    out = tmp_path / "run"
-    res = _run("import sys\nfrom sph.cli import main\nsys.exit(main(['run', "
-               "'config/scenes/current_alone.yaml', '--out', %r, '--dp', '0.04', '--t-end', "
-               "'0.01', '--backend', 'cuda']))" % str(out), {"NUMBA_ENABLE_CUDASIM": "1"})
-    assert res.returncode == 2, res.stdout + res.stderr
-    assert "parts.current" in res.stderr
-    assert not out.exists()
+    assert "parts.current" in _refused_cuda_run(tmp_path, "config/scenes/current_alone.yaml",
+                                                simulator=True)
 
 
 def test_the_cpu_engine_hash_leaves_the_cuda_backend_out(tmp_path):

@@ -60,13 +60,20 @@ class DeviceLoops:
 
     def __init__(self, fam):
         self.f = fam
+        self._gauge_buffers = {}   # by gauge count: the gauges' x and their result
 
     def sample_gauges(self, gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s,
                       nx, nz, h, mass, alpha_d, out):
-        d_out = cuda.device_array(out.shape[0], np.float64)
-        self.f.k_gauges[_blocks(gx.shape[0]), K.BLOCK](
-            cuda.to_device(np.ascontiguousarray(gx)), ztop, zbot, dz, x, z, rho, kind,
-            cell_start, x0, z0, inv_s, nx, nz, h, mass, alpha_d, d_out)
+        """Called every step by an absorbing piston: its device buffers are kept, and only
+        the gauges' x go in and their heights come out."""
+        n = gx.shape[0]
+        if n not in self._gauge_buffers:
+            self._gauge_buffers[n] = (cuda.device_array(n, np.float64),
+                                      cuda.device_array(n, np.float64))
+        d_gx, d_out = self._gauge_buffers[n]
+        d_gx.copy_to_device(np.ascontiguousarray(gx, dtype=np.float64))
+        self.f.k_gauges[_blocks(n), K.BLOCK](d_gx, ztop, zbot, dz, x, z, rho, kind, cell_start,
+                                            x0, z0, inv_s, nx, nz, h, mass, alpha_d, d_out)
         d_out.copy_to_host(out)
 
     def sponge_forces(self, x, u, w, kind, ax, az, x_s, l_s, alpha_s, u_t):

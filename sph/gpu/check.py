@@ -47,6 +47,9 @@ class _HostArray(np.ndarray):
             return out
         return np.array(self)
 
+    def copy_to_device(self, a):
+        self[...] = a
+
 
 def _fake_cuda():
     def to_device(a):
@@ -82,30 +85,44 @@ class _Recorder:
         return launch
 
 
-def step_launches(scene="config/scenes/wave_alone.yaml", dp=0.02, sets=(), root="."):
-    """The kernels one step of a scene launches (after its first), with the bytes a
-    particle each one's array arguments hold: (name, bytes a particle) per launch."""
-    from ..config import load_scene
+@contextlib.contextmanager
+def _recording(seen, log=None, precisions=PRECISIONS):
+    """The backend with host arrays for device arrays and recorders for kernels, for as
+    long as the block runs; the real ones are put back after it."""
     from . import backend as B
     from . import kernels as K
-    log = []
     saved = B.cuda, dict(B._FAMILIES)
     B.cuda = _fake_cuda()
     B._FAMILIES.clear()
-    B._FAMILIES["float64"] = K.build("float64", kernel_jit=lambda fn: _Recorder(fn, {}, log))
+    for prec in precisions:
+        B._FAMILIES[prec] = K.build(prec, kernel_jit=lambda fn: _Recorder(fn, seen, log),
+                                    kernels=K.KERNELS if prec == "float64" else (K.k_rates,))
     try:
-        cfg = load_scene(os.path.join(root, scene), list(sets),
-                         **{"resolution.dp": dp, "run.progress_every": 0.0})
-        sim = B.CudaSimulation(cfg)
-        for step in range(2):
-            del log[:]
-            sim.sort()
-            euler = sim.advance()
-            sim.integrate(euler)
+        yield B.CudaSimulation
     finally:
         B.cuda = saved[0]
         B._FAMILIES.clear()
         B._FAMILIES.update(saved[1])
+
+
+def _steps(sim, n):
+    for _ in range(n):
+        sim.sort()
+        euler = sim.advance()
+        sim.integrate(euler)
+
+
+def step_launches(scene="config/scenes/wave_alone.yaml", dp=0.02, sets=(), root="."):
+    """The kernels one step of a scene launches (after its first), with the bytes a
+    particle each one's array arguments hold: (name, bytes a particle) per launch."""
+    from ..config import load_scene
+    log = []
+    with _recording({}, log, ("float64",)) as CudaSimulation:
+        sim = CudaSimulation(load_scene(os.path.join(root, scene), list(sets),
+                                        **{"resolution.dp": dp, "run.progress_every": 0.0}))
+        _steps(sim, 1)
+        del log[:]
+        _steps(sim, 1)
     out = []
     for name, args in log:
         b = 0
@@ -120,31 +137,14 @@ def step_launches(scene="config/scenes/wave_alone.yaml", dp=0.02, sets=(), root=
 def signatures(root=".", steps=3):
     """{kernel name: {argument types, ...}} of every kernel the backend launches."""
     from ..config import load_scene
-    from . import backend as B
-    from . import kernels as K
     seen = {}
-    fake = _fake_cuda()
-    saved = B.cuda, dict(B._FAMILIES)
-    B.cuda = fake
-    B._FAMILIES.clear()
-    for prec in PRECISIONS:
-        B._FAMILIES[prec] = K.build(prec, kernel_jit=lambda fn: _Recorder(fn, seen),
-                                    kernels=K.KERNELS if prec == "float64" else (K.k_rates,))
-    try:
+    with _recording(seen) as CudaSimulation:
         for scene, dp, sets in SCENES:
             for prec in PRECISIONS:
                 cfg = load_scene(os.path.join(root, scene),
                                  [*sets, f"physics.precision={prec}"],
                                  **{"resolution.dp": dp, "run.progress_every": 0.0})
-                sim = B.CudaSimulation(cfg)
-                for _ in range(steps):
-                    sim.sort()
-                    euler = sim.advance()
-                    sim.integrate(euler)
-    finally:
-        B.cuda = saved[0]
-        B._FAMILIES.clear()
-        B._FAMILIES.update(saved[1])
+                _steps(CudaSimulation(cfg), steps)
     return seen
 
 
