@@ -64,6 +64,25 @@ SCHEMA = Dict({
                          doc="float64, or mixed: the pair pass's arithmetic in float32, "
                              "positions, time and the sums in float64 (docs/method.md, "
                              "precision; docs/notes/gpu.md)"),
+        "gradient_correction": Num(0.0, 0.0, 1.0,
+                                   doc="theta of the partial kernel gradient correction in "
+                                       "the pressure term and continuity, B = I + theta w "
+                                       "(M^-1 - I), w = 0 within 2h of a wall (0: off; "
+                                       "docs/method.md, gradient correction)"),
+        "correction_form": Str("reverse", choices=("reverse", "mean"),
+                               doc="pair form of the correction: reverse, P_i B_j + P_j B_i "
+                                   "(Zhang, Adams and Hu 2024), or mean, (P_i + P_j) "
+                                   "((A_i + A_j)/2)^-1 with A = I + theta w (M - I)"),
+        "correction_weight": Str("switch", choices=("switch", "taper"),
+                                 doc="w of the correction: switch (1 where the kernel sum "
+                                     ">= 0.98 and det M >= 0.05, else 0) or taper (det M / "
+                                     "(det M + 0.3))"),
+        "hydrostatic_split": Bool(False,
+                                  doc="the pair sum of the pressure gradient on p - p_h(z), "
+                                      "p_h from the still level, with the exact -grad p_h / "
+                                      "rho added; ramped to the plain form from 3h to 2h "
+                                      "below the still level (docs/method.md, "
+                                      "hydrostatic split)"),
         "rho0": Num(1000.0, 500.0, 2000.0, doc="reference density [kg/m^3]"),
         "g": Num(9.81, 0.0, 50.0, doc="gravity [m/s^2]"),
         "cfl": Num(0.2, 0.0, 0.5, lo_open=True,
@@ -105,6 +124,11 @@ SCHEMA = Dict({
         "height": Num(0.5, 0.0, 50.0, lo_open=True, doc="wall height above the bed [m]"),
         "wall_layers": Num(0, 0, 10, integer=True,
                            doc="layers of wall particles (0: ceil(2h/dp))"),
+        "periodic": Bool(False,
+                         doc="periodic in x with period tank.length: no side walls, the bed "
+                             "and the cell list wrap (the fluid must fill the length, a "
+                             "whole number of dp; no paddle, current or sponge; "
+                             "docs/method.md, periodic domain)"),
     }),
     "fluid": Dict({
         "x0": Num(0.0, 0.0, 200.0, doc="fluid block start [m]"),
@@ -200,6 +224,22 @@ def check_physics(cfg: dict):
         if not 0.0 <= g["x"] <= t["length"]:
             raise ConfigError(f"probes.gauges[{i}].x = {g['x']} is outside the tank "
                               f"[0, {t['length']}]")
+    if t.get("periodic"):
+        for part in ("piston", "current", "sponge"):
+            if cfg.get("parts", {}).get(part):
+                raise ConfigError(f"parts.{part} cannot run in a periodic tank "
+                                  f"(tank.periodic: true has no side walls)")
+        if f["x0"] != 0.0 or x1 != t["length"]:
+            raise ConfigError(f"tank.periodic: the fluid must fill the tank's length "
+                              f"(fluid.x0 = 0, fluid.x1 = null), got [{f['x0']}, {x1}]")
+        n = t["length"] / dp
+        if abs(n - round(n)) > 1e-6:
+            raise ConfigError(f"tank.periodic: tank.length = {t['length']:g} m must be a whole "
+                              f"number of resolution.dp = {dp:g} m (it is {n:.4g})")
+        ph = cfg["physics"]
+        if t["length"] < 5.0 * ph["h_over_dp"] * dp:
+            raise ConfigError(f"tank.periodic: tank.length = {t['length']:g} m must be at least "
+                              f"5 h = {5.0 * ph['h_over_dp'] * dp:g} m")
     ids = [g["id"] for g in cfg["probes"]["gauges"]]
     if len(set(ids)) != len(ids):
         raise ConfigError(f"probes.gauges: ids must be unique, got {ids}")

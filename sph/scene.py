@@ -98,6 +98,10 @@ def build_tank(cfg, k: Constants, left_wall=True, bed_x0=None):
     fx0, fx1 = f["x0"], (L if f["x1"] is None else f["x1"])
     xl = -nl * dp if bed_x0 is None else bed_x0
     parts = []
+    if cfg["tank"].get("periodic"):
+        # periodic in x: the bed alone, over one period (docs/method.md, periodic domain)
+        xb, zb = lattice(0.0, L, -nl * dp, 0.0, dp)
+        return make(xb, zb, kinds.WALL, hydrostatic_density(zb, f["depth"], k))
     # bed: from the left edge to beyond the right wall, nl layers below z = 0
     xb, zb = lattice(xl, L + nl * dp, -nl * dp, 0.0, dp)
     parts.append((xb, zb))
@@ -147,8 +151,11 @@ def build_fluid(cfg, k: Constants):
         # a disordered start: each site moved within +- jitter dp, kept dp/4 off the walls
         rng = np.random.default_rng(20170)
         amp = f["jitter"] * k.dp
-        x = np.clip(x + rng.uniform(-amp, amp, x.size), f["x0"] + 0.25 * k.dp,
-                    x1 - 0.25 * k.dp)
+        x = x + rng.uniform(-amp, amp, x.size)
+        if cfg["tank"].get("periodic"):
+            x = np.mod(x, cfg["tank"]["length"])
+        else:
+            x = np.clip(x, f["x0"] + 0.25 * k.dp, x1 - 0.25 * k.dp)
         z = np.maximum(z + rng.uniform(-amp, amp, z.size), 0.25 * k.dp)
     return make(x, z, kinds.FLUID, hydrostatic_density(z, f["depth"], k))
 

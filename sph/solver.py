@@ -38,6 +38,8 @@ from .core.rates import column_chunks, equation_of_state, family_for, shepard_fi
 from .parts import build_parts
 from .scene import Particles, build_fluid, build_tank, constants, domain_box
 
+# the pair pass's correction rows when both the correction and the split are off (unread)
+_NO_CORRECTION = np.zeros((1, 5))
 ROWS = ("x", "z", "u", "w", "rho", "up", "wp", "rhop")
 TIMED_STAGES = ("neighbour_search", "density_filter_and_eos", "probes", "snapshots", "parts",
                 "forces", "time_step_and_sponge", "integration", "checkpoints")
@@ -76,7 +78,12 @@ class Simulation:
         box = domain_box(cfg, k, x_left=x_left)
         # parts may place particles below the bed (current generator's channels)
         z_low = min(box[1], float(P.z.min()) - 2.0 * k.h - 2.0 * k.dp)
-        self.grid = Grid(box[0], z_low, box[2], box[3], 2.0 * k.h / CELLS_PER_SUPPORT)
+        # tank.periodic: the cell list wraps in x over [0, tank.length) (docs/method.md,
+        # periodic domain)
+        self.period = cfg["tank"]["length"] if cfg["tank"].get("periodic") else 0.0
+        x0_grid = 0.0 if self.period else box[0]
+        self.grid = Grid(x0_grid, z_low, box[2], box[3], 2.0 * k.h / CELLS_PER_SUPPORT,
+                         period=self.period)
         self.cell = np.empty(n, np.int64)
         self._cell2 = np.empty(n, np.int64)
         self.perm = np.empty(n, np.int64)
@@ -125,6 +132,14 @@ class Simulation:
         self.shifting = float(ph["shifting"])
         self._shift_sums = np.zeros((n, 9)) if self.shifting > 0 else None
         self._shift = np.zeros((n, 2)) if self.shifting > 0 else None
+        # physics.gradient_correction and physics.hydrostatic_split: the correction pass's
+        # rows after each EOS (core/physics.py, correction_at); none with both off
+        self.gc_theta = float(ph.get("gradient_correction", 0.0))
+        self.gc = 0 if self.gc_theta == 0 else (2 if ph.get("correction_form") == "mean" else 1)
+        self.gc_taper = ph.get("correction_weight", "switch") == "taper"
+        self.rho_g = k.rho0 * ph["g"] if ph.get("hydrostatic_split") else 0.0
+        self.z_still = k.depth
+        self._corr = np.zeros((n, 5)) if (self.gc or self.rho_g > 0) else None
         self.t = 0.0
         self.step = 0
         self.dt = 0.0
@@ -146,6 +161,8 @@ class Simulation:
         self.reflect = bool(ph["wall_reflection"])
         self.reflect_box = (self.tank_box[0] if left_wall else -math.inf, self.tank_box[1],
                             self.tank_box[2])
+        if self.period:   # no side walls: the particles wrap (update)
+            self.reflect_box = (-math.inf, math.inf, self.tank_box[2])
         holes = [h for p in self.parts for h in p.bed_holes]
         self.bed_holes = np.array(holes, float).reshape(-1, 2)
         self.n_reflected = 0
@@ -226,24 +243,28 @@ class Simulation:
             pax = paz = 0.0
         self._paddle_prev = (self.paddle_u, self.paddle_w)
         extrapolate_wall_pressure(S[0], S[1], S[4], self.p, self.kind, self.cell, g.cell_start,
-                                  g.nx, g.nz, k.h, self.alpha_d, k.rho0, k.c0, self.gx, self.gz,
+                                  g.nx, g.nz, g.period, k.h, self.alpha_d, k.rho0, k.c0, self.gx, self.gz,
                                   pax, paz, self.cs, self.pr, self.irho, self.hq)
 
     def rates(self):
         g, k, S = self.grid, self.k, self.S
         xsu, xsw = (self.xs[0], self.xs[1]) if self.xsph_continuity else (None, None)
         fam = family_for(getattr(self, "precision", "float64"))
+        corr = getattr(self, "_corr", None)
+        gc, rho_g = (self.gc, self.rho_g) if corr is not None else (0, 0.0)
+        if corr is None:
+            corr = _NO_CORRECTION
         if self.symmetric:
             fam.compute_rates_sym(S[0], S[1], S[2], S[3], S[4], self.pr, self.cs, self.irho,
-                              self.hq, self.kind, g.cell_start, g.nx, g.nz, k.h, k.mass,
+                              self.hq, self.kind, g.cell_start, g.nx, g.nz, g.period, k.h, k.mass,
                               k.alpha, self.alpha_wall, k.eps, self.alpha_d, self.delta, k.c0,
-                              xsu, xsw, self.ax, self.az, self.drho, self.xu, self.xw, self.mu,
-                              self.chunks, self._acc)
+                              xsu, xsw, corr, gc, rho_g, self.ax, self.az, self.drho, self.xu,
+                              self.xw, self.mu, self.chunks, self._acc)
             return
         fam.compute_rates(S[0], S[1], S[2], S[3], S[4], self.pr, self.cs, self.irho, self.hq,
-                      self.kind, self.cell, g.cell_start, g.nx, g.nz, k.h, k.mass, k.alpha,
-                      self.alpha_wall, k.eps, self.alpha_d, self.delta, k.c0, xsu, xsw, self.ax,
-                      self.az, self.drho, self.xu, self.xw, self.mu)
+                      self.kind, self.cell, g.cell_start, g.nx, g.nz, g.period, k.h, k.mass, k.alpha,
+                      self.alpha_wall, k.eps, self.alpha_d, self.delta, k.c0, xsu, xsw, corr, gc,
+                      rho_g, self.ax, self.az, self.drho, self.xu, self.xw, self.mu)
 
     def step_bounds(self):
         """The largest fluid |a + g| [m/s^2] and mu term [m/s]."""
@@ -276,13 +297,23 @@ class Simulation:
         self.eos()
         if self.wall_extrapolated:
             self.wall_pressure()
+        if getattr(self, "_corr", None) is not None:
+            self.correct()
         return euler
+
+    def correct(self):
+        """The correction pass (core/physics.py, correction_at): each fluid particle's
+        blended gradient correction and hydrostatic split, for the pair pass."""
+        S, g, k = self.S, self.grid, self.k
+        F64.correction(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz, g.period,
+                   k.h, k.mass, self.alpha_d, self.gc_theta, self.gc == 2, self.gc_taper,
+                   self.rho_g, self.z_still, self._corr)
 
     def shepard(self):
         """The Shepard density filter of the fluid (and the kdk half-step density shifted by
         the same amount)."""
         S, g, k = self.S, self.grid, self.k
-        shepard_filter(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz,
+        shepard_filter(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz, g.period,
                        k.h, self.alpha_d, self.rho_f)
         if self.integrator == "kdk":
             S[7] += self.rho_f - S[4]  # shift the half-step density by the same amount
@@ -303,6 +334,8 @@ class Simulation:
         if self.xsph_continuity:
             self.xs[0][:] = self.xu  # the XSPH velocity of this drift, for the next rates
             self.xs[1][:] = self.xw
+        if self.period:
+            F64.wrap_periodic(S[0], self.grid.x0, self.period)
         if self.reflect:
             self.n_reflected += reflect_at_walls(S[0], S[1], S[2], S[3], S[5], S[6], self.kind,
                                                  *self.reflect_box, self.bed_holes)
@@ -311,9 +344,9 @@ class Simulation:
         """Particle shifting (core/shifting.py), on the sorted state before the EOS."""
         S, g, k = self.S, self.grid, self.k
         shift_sums(S[0], S[1], S[2], S[3], S[4], self.kind, self.cell, g.cell_start, g.nx,
-                   g.nz, k.h, k.mass, self.alpha_d, self._shift_sums)
+                   g.nz, g.period, k.h, k.mass, self.alpha_d, self._shift_sums)
         apply_shift(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], self.kind, self.cell,
-                    g.cell_start, g.nx, g.nz, k.h, k.dp, self.shifting, self._shift_sums,
+                    g.cell_start, g.nx, g.nz, g.period, k.h, k.dp, self.shifting, self._shift_sums,
                     self._shift)
 
     def relax_packing(self, elapsed):
@@ -332,9 +365,9 @@ class Simulation:
         packing_surface_tau, for bins holding at least 8 particles of the row. Only the
         along-tank trend of C is taken out there, not the particle-to-particle scatter."""
         S, g, k, sh = self.S, self.grid, self.k, self._conc
-        concentration(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz, k.h,
+        concentration(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz, g.period, k.h,
                       k.mass, self.alpha_d, sh)
-        interior_flags(S[0], S[1], self.kind, self.cell, g.cell_start, g.nx, g.nz, k.h, sh,
+        interior_flags(S[0], S[1], self.kind, self.cell, g.cell_start, g.nx, g.nz, g.period, k.h, sh,
                        self.packing_surface_c, self._flag)
         sel = self._flag == 1
         fac = np.ones(self.n)
@@ -440,12 +473,12 @@ class Recorder:
         self.series["time"][i] = sim.t
         if len(self.gx):
             pr.sample_gauges(self.gx, self.ztop, -0.5 * k.dp, self.dz, S[0], S[1], S[4],
-                             sim.kind, g.cell_start, g.x0, g.z0, 1.0 / g.s, g.nx, g.nz, k.h,
+                             sim.kind, g.cell_start, g.x0, g.z0, 1.0 / g.s, g.nx, g.nz, g.period, k.h,
                              k.mass, sim.alpha_d, self._eta)
             self.series["eta"][i] = self._eta - k.depth
         if len(self.px):
             pr.sample_points(self.px, self.pz, S[0], S[1], S[2], S[3], sim.p, S[4], sim.kind,
-                             g.cell_start, g.x0, g.z0, 1.0 / g.s, g.nx, g.nz, k.h, k.mass,
+                             g.cell_start, g.x0, g.z0, 1.0 / g.s, g.nx, g.nz, g.period, k.h, k.mass,
                              sim.alpha_d, self._u, self._w, self._p)
             self.series["u"][i] = self._u
             self.series["w"][i] = self._w

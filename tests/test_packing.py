@@ -34,7 +34,7 @@ def _still(**sets):
 def _conc(sim):
     g, k = sim.grid, sim.k
     c = np.empty(sim.n)
-    concentration(sim.S[0], sim.S[1], sim.S[4], sim.kind, sim.cell, g.cell_start, g.nx, g.nz,
+    concentration(sim.S[0], sim.S[1], sim.S[4], sim.kind, sim.cell, g.cell_start, g.nx, g.nz, g.period,
                   k.h, k.mass, sim.alpha_d, c)
     return c
 

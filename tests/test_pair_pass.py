@@ -33,13 +33,15 @@ def _rates(sim, symmetric, delta=0.1):
     xsu, xsw = (sim.xs[0], sim.xs[1]) if sim.xsph_continuity else (None, None)
     out = [np.full(sim.n, np.nan) for _ in NAMES]
     head = (S[0], S[1], S[2], S[3], S[4], sim.pr, sim.cs, sim.irho, sim.hq, sim.kind)
+    corr = sim._corr if sim._corr is not None else np.zeros((1, 5))
+    gc, rho_g = (sim.gc, sim.rho_g) if sim._corr is not None else (0, 0.0)
     tail = (k.h, k.mass, k.alpha, sim.alpha_wall, k.eps, sim.alpha_d, delta, k.c0, xsu, xsw,
-            *out)
+            corr, gc, rho_g, *out)
     if symmetric:
-        compute_rates_sym(*head, g.cell_start, g.nx, g.nz, *tail, column_chunks(g.nx),
+        compute_rates_sym(*head, g.cell_start, g.nx, g.nz, g.period, *tail, column_chunks(g.nx),
                           np.zeros((sim.n, 6)))
     else:
-        compute_rates(*head, sim.cell, g.cell_start, g.nx, g.nz, *tail)
+        compute_rates(*head, sim.cell, g.cell_start, g.nx, g.nz, g.period, *tail)
     return dict(zip(NAMES, out))
 
 
@@ -48,7 +50,18 @@ def _rates(sim, symmetric, delta=0.1):
     ("config/scenes/wave_alone.yaml", ["resolution.dp=0.02", "physics.eps=0.5",
                                        "physics.xsph_continuity=true",
                                        "physics.wall_viscosity=0.3"]),
-], ids=["current_all_kinds", "waves_xsph_continuity"])
+    # periodic in x (the cell list wraps; an odd number of chunks: the last runs alone), the
+    # reverse correction and the hydrostatic split on a disordered start
+    ("config/scenes/standing_wave.yaml", ["resolution.dp=0.02", "tank.periodic=true",
+                                          "fluid.jitter=0.2", "physics.eps=0.5", "physics.gradient_correction=0.5",
+                                          "physics.hydrostatic_split=true"]),
+    # the mean form, tapered
+    ("config/scenes/standing_wave.yaml", ["resolution.dp=0.02", "tank.periodic=true",
+                                          "fluid.jitter=0.2", "physics.eps=0.5", "physics.gradient_correction=0.7",
+                                          "physics.correction_form=mean",
+                                          "physics.correction_weight=taper"]),
+], ids=["current_all_kinds", "waves_xsph_continuity", "periodic_reverse_split",
+        "periodic_mean_taper"])
 def state(request):
     return _state(*request.param)
 

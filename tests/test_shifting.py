@@ -22,7 +22,7 @@ def _interior_c_spread(sim):
     sim._shift_sums[:] = 0.0
     from sph.core.shifting import shift_sums
     g, k, S = sim.grid, sim.k, sim.S
-    shift_sums(S[0], S[1], S[2], S[3], S[4], sim.kind, sim.cell, g.cell_start, g.nx, g.nz,
+    shift_sums(S[0], S[1], S[2], S[3], S[4], sim.kind, sim.cell, g.cell_start, g.nx, g.nz, g.period,
                k.h, k.mass, sim.alpha_d, sim._shift_sums)
     fl = sim.kind == kinds.FLUID
     deep = fl & (S[1] < k.depth - 3 * k.h) & (S[1] > 3 * k.h) & (S[0] > 3 * k.h) & (

@@ -24,18 +24,18 @@ def equation_of_state(rho, rho0, c0, gz, p, cs, pr, irho, hq):
         eos_at(i, rho, rho0, c0, gz, p, cs, pr, irho, hq)  # noqa: F821
 
 
-def compute_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz,
-                  h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
+def compute_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz, period,
+                  h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw, corr, gc, rho_g,
                   ax, az, drho, xu, xw, mu_max):
     for i in prange(x.shape[0]):
-        rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz,  # noqa: F821
-                 h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
+        rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz, period,  # noqa: F821
+                 h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw, corr, gc, rho_g,
                  ax, az, drho, xu, xw, mu_max)
 
 
-def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, nz,
+def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, nz, period,
                       h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
-                      ax, az, drho, xu, xw, mu_max, chunks, acc):
+                      corr, gc, rho_g, ax, az, drho, xu, xw, mu_max, chunks, acc):
     n = x.shape[0]
     hf = F(h)  # noqa: F821
     h2 = h * h
@@ -47,18 +47,27 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
     awf = F(alpha_wall)  # noqa: F821
     dd = 2.0 * delta * h * c0
     xsph = eps != 0.0   # with eps = 0 the XSPH sums are zero: skip them
+    plain = gc == 0 and rho_g == 0.0   # corr is read only when not plain
     for i in prange(n):
         for m in range(6):
             acc[i, m] = 0.0
     nch = chunks.shape[0] - 1
-    for phase in range(2):
-        for cc in prange((nch - phase + 1) // 2):
-            ch = 2 * cc + phase
+    # periodic in x, the last chunk writes into the first: with an odd number of chunks it
+    # would run beside it in phase 0, so it runs alone, in a third phase
+    last_alone = period > 0.0 and nch % 2 == 1
+    nph = nch - 1 if last_alone else nch
+    for phase in range(3):
+        if phase < 2:
+            count = (nph - phase + 1) // 2
+        else:
+            count = 1 if last_alone else 0
+        for cc in prange(count):
+            ch = 2 * cc + phase if phase < 2 else nch - 1
             for cx in range(chunks[ch], chunks[ch + 1]):
                 for cz in range(nz):
                     c = cx * nz + cz
                     # xr: last column of the half window; rows za..zb-1
-                    _, xr, za, zb = cell_window(c, nx, nz)  # noqa: F821
+                    _, xr, za, zb = cell_window(c, nx, nz, period)  # noqa: F821
                     for i in range(cell_start[c], cell_start[c + 1]):
                         ki = kind[i]
                         fi = ki == FLUID  # noqa: F821
@@ -86,11 +95,12 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
                         sxw = 0.0
                         smu = 0.0
                         for rx in range(cx, xr + 1):
-                            j0, j1 = column_slice(cell_start, rx, za, zb, nz)  # noqa: F821
+                            col, sh = column_wrap(rx, nx, period)  # noqa: F821
+                            j0, j1 = column_slice(cell_start, col, za, zb, nz)  # noqa: F821
                             if rx == cx:
                                 j0 = i + 1
                             for j in range(j0, j1):
-                                dx = F(xi - x[j])  # noqa: F821
+                                dx = F(xi - x[j] - sh)  # noqa: F821
                                 dz = F(zi - z[j])  # noqa: F821
                                 r2 = dx * dx + dz * dz
                                 if r2 >= r2max:
@@ -110,34 +120,45 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
                                 dw = F(wvi - w[j])  # noqa: F821
                                 vr = du * dx + dw * dz
                                 if xsu is not None:
-                                    cont = (F(uci - u[j] - xsu[j]) * dx  # noqa: F821
-                                            + F(wci - w[j] - xsw[j]) * dz) * f  # noqa: F821
+                                    cu = F(uci - u[j] - xsu[j])  # noqa: F821
+                                    cw = F(wci - w[j] - xsw[j])  # noqa: F821
                                 else:
-                                    cont = vr * f
+                                    cu = du
+                                    cw = dw
+                                mu = viscous_mu(vr, r2, hf, eta2)  # noqa: F821
+                                both = mi and mj
+                                vis = F(0.0)  # noqa: F821
+                                if vr < F(0.0) and (fi or fj):  # noqa: F821
+                                    a_ij = af if both else awf
+                                    vis = viscous_pi(a_ij, ci, F(cs[j]), rhoif,  # noqa: F821
+                                                     F(rho[j]), mu)  # noqa: F821
+                                if plain:
+                                    cont = (cu * dx + cw * dz) * f
+                                    contj = cont
+                                    pij = pri + F(pr[j]) - vis  # noqa: F821
+                                    fx = pij * f * dx
+                                    fz = pij * f * dz
+                                    fxj = fx
+                                    fzj = fz
+                                else:
+                                    cont, contj, fx, fz, fxj, fzj = corrected_terms(  # noqa: F821
+                                        i, j, pri, F(pr[j]), vis, cu, cw, f * dx, f * dz,  # noqa: F821
+                                        corr, gc, fj)
                                 if ti:
                                     sdr += cont
                                 if tj:
-                                    acc[j, 2] += cont
+                                    acc[j, 2] += contj
                                 if not (fi or fj):
                                     continue    # a wall-buffer pair: continuity only
-                                mu = viscous_mu(vr, r2, hf, eta2)  # noqa: F821
-                                pij = pri + F(pr[j])  # noqa: F821
-                                both = mi and mj
-                                if vr < F(0.0):  # noqa: F821
-                                    a_ij = af if both else awf
-                                    pij -= viscous_pi(a_ij, ci, F(cs[j]), rhoif,  # noqa: F821
-                                                      F(rho[j]), mu)  # noqa: F821
                                 amu = -mu if mu < F(0.0) else mu  # noqa: F821
-                                fx = pij * f * dx
-                                fz = pij * f * dz
                                 if fi:
                                     sax -= fx
                                     saz -= fz
                                     if amu > smu:
                                         smu = amu
                                 if fj:
-                                    acc[j, 0] += fx
-                                    acc[j, 1] += fz
+                                    acc[j, 0] += fxj
+                                    acc[j, 1] += fzj
                                     if amu > acc[j, 5]:
                                         acc[j, 5] = amu
                                 if both:
@@ -166,6 +187,8 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
     for i in prange(n):
         ax[i] = mass * acc[i, 0]
         az[i] = mass * acc[i, 1]
+        if rho_g > 0.0 and kind[i] == FLUID:  # noqa: F821
+            az[i] += corr[i, 3] * rho_g * irho[i]   # the split's exact part, -grad p_h / rho_i
         drho[i] = mass * acc[i, 2]
         xu[i] = em * acc[i, 3]
         xw[i] = em * acc[i, 4]
@@ -185,29 +208,41 @@ def step_bounds(ax, az, mu_max, kind, gx, gz):
     return math.sqrt(amax), mmax
 
 
-def shepard_filter(x, z, rho, kind, cell, cell_start, nx, nz, h, alpha_d, out):
+def shepard_filter(x, z, rho, kind, cell, cell_start, nx, nz, period, h, alpha_d, out):
     for i in prange(x.shape[0]):
-        shepard_at(i, x, z, rho, kind, cell, cell_start, nx, nz, h, alpha_d, out)  # noqa: F821
+        shepard_at(i, x, z, rho, kind, cell, cell_start, nx, nz, period, h, alpha_d, out)  # noqa: F821
 
 
-def extrapolate_wall_pressure(x, z, rho, p, kind, cell, cell_start, nx, nz, h, alpha_d,
+def extrapolate_wall_pressure(x, z, rho, p, kind, cell, cell_start, nx, nz, period, h, alpha_d,
                               rho0, c0, gx, gz, paddle_ax, paddle_az, cs, pr, irho, hq):
     for i in prange(x.shape[0]):
-        wall_pressure_at(i, x, z, rho, p, kind, cell, cell_start, nx, nz, h, alpha_d,  # noqa: F821
+        wall_pressure_at(i, x, z, rho, p, kind, cell, cell_start, nx, nz, period, h, alpha_d,  # noqa: F821
                          rho0, c0, gx, gz, paddle_ax, paddle_az, cs, pr, irho, hq)
 
 
-def shift_sums(x, z, u, w, rho, kind, cell, cell_start, nx, nz, h, mass, alpha_d, out):
+def correction(x, z, rho, kind, cell, cell_start, nx, nz, period, h, mass, alpha_d, theta,
+               mean_form, taper, rho_g, z_s, out):
     for i in prange(x.shape[0]):
-        shift_sums_at(i, x, z, u, w, rho, kind, cell, cell_start, nx, nz, h, mass,  # noqa: F821
+        correction_at(i, x, z, rho, kind, cell, cell_start, nx, nz, period, h, mass,  # noqa: F821
+                      alpha_d, theta, mean_form, taper, rho_g, z_s, out)
+
+
+def wrap_periodic(x, x0, period):
+    for i in prange(x.shape[0]):
+        wrap_at(i, x, x0, period)  # noqa: F821
+
+
+def shift_sums(x, z, u, w, rho, kind, cell, cell_start, nx, nz, period, h, mass, alpha_d, out):
+    for i in prange(x.shape[0]):
+        shift_sums_at(i, x, z, u, w, rho, kind, cell, cell_start, nx, nz, period, h, mass,  # noqa: F821
                       alpha_d, out)
 
 
-def apply_shift(x, z, u, w, rho, uh, wh, rhoh, kind, cell, cell_start, nx, nz, h, dp, a,
+def apply_shift(x, z, u, w, rho, uh, wh, rhoh, kind, cell, cell_start, nx, nz, period, h, dp, a,
                 sums, shift):
     n = x.shape[0]
     for i in prange(n):
-        shift_of_at(i, x, z, kind, cell, cell_start, nx, nz, h, dp, a, sums, shift)  # noqa: F821
+        shift_of_at(i, x, z, kind, cell, cell_start, nx, nz, period, h, dp, a, sums, shift)  # noqa: F821
     for i in prange(n):
         shift_apply_at(i, x, z, u, w, rho, uh, wh, rhoh, sums, shift)  # noqa: F821
 
@@ -238,17 +273,17 @@ def sponge_forces(x, u, w, kind, ax, az, x_s, l_s, alpha_s, u_t):
         sponge_at(i, x, u, w, kind, ax, az, x_s, l_s, alpha_s, u_t)  # noqa: F821
 
 
-def sample_gauges(gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz,
+def sample_gauges(gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz, period,
                   h, mass, alpha_d, out):
     for g in prange(gx.shape[0]):
         gauge_at(g, gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx,  # noqa: F821
-                 nz, h, mass, alpha_d, out)
+                 nz, period, h, mass, alpha_d, out)
 
 
-def sample_points(px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, nx, nz,
+def sample_points(px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, nx, nz, period,
                   h, mass, alpha_d, out_u, out_w, out_p):
     for k in prange(px.shape[0]):
-        point_at(k, px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, nx, nz,  # noqa: F821
+        point_at(k, px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, nx, nz, period,  # noqa: F821
                  h, mass, alpha_d, out_u, out_w, out_p)
 
 
@@ -256,7 +291,7 @@ def sample_points(px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, n
 _SERIAL = ("step_bounds",)
 _PAIR_PASS = ("compute_rates", "compute_rates_sym")
 _LOOPS = (equation_of_state, compute_rates, compute_rates_sym, step_bounds, shepard_filter,
-          extrapolate_wall_pressure, shift_sums, apply_shift, verlet_step, kdk_step,
+          extrapolate_wall_pressure, correction, wrap_periodic, shift_sums, apply_shift, verlet_step, kdk_step,
           reflect_at_walls, sponge_forces, sample_gauges, sample_points)
 
 

@@ -25,17 +25,31 @@ import numpy as np
 
 from .._numba import njit, njit_parallel, prange
 from .cpu import F64
-from .physics import CELLS_PER_SUPPORT  # noqa: F401  (cells across 2h; the window half-width)
+from .physics import CELLS_PER_SUPPORT  # cells across 2h; the window half-width
 
 
 class Grid:
-    """A cell grid over the box [x0, x0 + nx s] x [z0, z0 + nz s] with cell side s [m]."""
+    """A cell grid over the box [x0, x0 + nx s] x [z0, z0 + nz s] with cell side s [m].
 
-    def __init__(self, x0: float, z0: float, x1: float, z1: float, s: float):
+    ``period`` > 0: the domain is periodic in x with that length, from x0; the cells are
+    widened to a whole number across it (at least ``s``), and at least 2 W + 1 columns are
+    needed so that no pair is met twice."""
+
+    def __init__(self, x0: float, z0: float, x1: float, z1: float, s: float,
+                 period: float = 0.0):
+        self.period = float(period)
+        if self.period > 0.0:
+            ncol = int(math.floor(self.period / s + 1e-9))
+            if ncol < 2 * CELLS_PER_SUPPORT + 1:
+                raise ValueError(f"a periodic domain needs at least {2 * CELLS_PER_SUPPORT + 1}"
+                                 f" cells of {s:g} m across it, got {self.period:g} m")
+            s = self.period / ncol
+            x1 = x0 + self.period
         self.s = float(s)
         self.x0 = float(x0)
         self.z0 = float(z0)
-        self.nx = max(1, int(math.ceil((x1 - x0) / s)))
+        self.nx = max(1, int(round((x1 - x0) / s))) if self.period > 0.0 else \
+            max(1, int(math.ceil((x1 - x0) / s)))
         self.nz = max(1, int(math.ceil((z1 - z0) / s)))
         self.ncell = self.nx * self.nz
         self.cell_start = np.zeros(self.ncell + 1, dtype=np.int64)
@@ -49,6 +63,7 @@ class Grid:
 # contiguous slice of a column's rows, and the cell of a point clamped into the grid
 cell_window = F64.cell_window
 column_slice = F64.column_slice
+column_wrap = F64.column_wrap
 point_cell = F64.point_cell
 
 
@@ -110,12 +125,13 @@ def neighbour_lists(x, z, grid: Grid, radius):
     counting_sort(cell, grid.ncell, perm, grid.cell_start, count)
     xs, zs, cs = x[perm], z[perm], cell[perm]
     out = [set() for _ in range(n)]
-    nx, nz = grid.nx, grid.nz
+    nx, nz, period = grid.nx, grid.nz, grid.period
     for k in range(n):
-        xa, xb, za, zb = cell_window(cs[k], nx, nz)
+        xa, xb, za, zb = cell_window(cs[k], nx, nz, period)
         for rx in range(xa, xb + 1):
-            a, b = column_slice(grid.cell_start, rx, za, zb, nz)
+            col, sh = column_wrap(rx, nx, period)
+            a, b = column_slice(grid.cell_start, col, za, zb, nz)
             for j in range(a, b):
-                if j != k and (xs[k] - xs[j]) ** 2 + (zs[k] - zs[j]) ** 2 < radius * radius:
+                if j != k and (xs[k] - xs[j] - sh) ** 2 + (zs[k] - zs[j]) ** 2 < radius * radius:
                     out[perm[k]].add(int(perm[j]))
     return out

@@ -18,25 +18,25 @@ the bed outlet withdraws the lower layer and the surface stops.
 from __future__ import annotations
 
 from .._numba import njit_parallel, prange
-from .neighbours import cell_window, column_slice
+from .neighbours import cell_window, column_slice, column_wrap
 from .rates import kernel_sums
 
 _FLUID = 0
 
 
 @njit_parallel
-def concentration(x, z, rho, kind, cell, cell_start, nx, nz, h, mass, alpha_d, c):
+def concentration(x, z, rho, kind, cell, cell_start, nx, nz, period, h, mass, alpha_d, c):
     """Kernel sum C = sum_j (m / rho_j) W_ij of every fluid particle, self included (C = 2
     for the other kinds, which are never relaxed)."""
     for i in prange(x.shape[0]):
         if kind[i] != _FLUID:
             c[i] = 2.0
             continue
-        c[i] = mass * kernel_sums(i, x, z, rho, cell, cell_start, nx, nz, h, alpha_d)[1]
+        c[i] = mass * kernel_sums(i, x, z, rho, cell, cell_start, nx, nz, period, h, alpha_d)[1]
 
 
 @njit_parallel
-def interior_flags(x, z, kind, cell, cell_start, nx, nz, h, c, c_surface, flag):
+def interior_flags(x, z, kind, cell, cell_start, nx, nz, period, h, c, c_surface, flag):
     """flag[i] = 1 for a fluid particle with no particle of kernel sum under c_surface within
     2h (itself included), else 0."""
     n = x.shape[0]
@@ -46,13 +46,14 @@ def interior_flags(x, z, kind, cell, cell_start, nx, nz, h, c, c_surface, flag):
         if kind[i] != _FLUID or c[i] < c_surface:
             continue
         ok = 1
-        xa, xb, za, zb = cell_window(cell[i], nx, nz)
+        xa, xb, za, zb = cell_window(cell[i], nx, nz, period)
         for rx in range(xa, xb + 1):
-            j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+            col, sh = column_wrap(rx, nx, period)
+            j0, j1 = column_slice(cell_start, col, za, zb, nz)
             for j in range(j0, j1):
                 if c[j] >= c_surface:
                     continue
-                dx = x[i] - x[j]
+                dx = x[i] - x[j] - sh
                 dz = z[i] - z[j]
                 if dx * dx + dz * dz < r2max:
                     ok = 0

@@ -41,16 +41,44 @@ SURFACE_C = 0.9
 FREE_C = 0.5
 SHIFT_MAX = 0.05
 
+# the partial kernel gradient correction and the hydrostatic split (docs/method.md, gradient
+# correction): the correction only where the kernel sum is at least GC_C and det M at least
+# GC_DET (the switch), or tapered by det M / (det M + GC_TAPER); the split ramped in from
+# SPLIT_H0 to SPLIT_H1 smoothing lengths below the still level (above, the kernel reaches
+# the free surface, whose condition the plain sum carries)
+GC_C = 0.98
+GC_DET = 0.05
+GC_TAPER = 0.3
+SPLIT_H0 = 2.0
+SPLIT_H1 = 3.0
+
 
 # ---------------------------------------------------------------- cell list (neighbours.py)
-def cell_window(c, nx, nz):
+def cell_window(c, nx, nz, period):
+    """The (2 W + 1)^2 window of cell c: columns xa..xb, rows za..zb-1. Clipped to the grid;
+    with ``period`` > 0 (a domain periodic in x, its length) the columns run past the grid's
+    ends and :func:`column_wrap` folds them back."""
     cx = c // nz
     cz = c % nz
-    xa = max(cx - CELLS_PER_SUPPORT, 0)
-    xb = min(cx + CELLS_PER_SUPPORT, nx - 1)
+    if period > 0.0:
+        xa = cx - CELLS_PER_SUPPORT
+        xb = cx + CELLS_PER_SUPPORT
+    else:
+        xa = max(cx - CELLS_PER_SUPPORT, 0)
+        xb = min(cx + CELLS_PER_SUPPORT, nx - 1)
     za = max(cz - CELLS_PER_SUPPORT, 0)
     zb = min(cz + CELLS_PER_SUPPORT + 1, nz)
     return xa, xb, za, zb
+
+
+def column_wrap(rx, nx, period):
+    """The grid column of window column rx and the x offset of its particles' images: a
+    neighbour j in it is met at x[j] + sh (sh = 0 inside the grid; +-period past its ends)."""
+    if rx < 0:
+        return rx + nx, -period
+    if rx >= nx:
+        return rx - nx, period
+    return rx, 0.0
 
 
 def column_slice(cell_start, cx, za, zb, nz):
@@ -106,6 +134,69 @@ def is_moving(k):
     return k == FLUID or k == BUFFER_IN or k == BUFFER_OUT
 
 
+def pair_matrix(bi0, bi1, bi2, bj0, bj1, bj2, pi_, pj_, mean_form):
+    """The corrected pair's pressure matrix, symmetric (m0, m1, m2 = xx, xz, zz), and the two
+    matrices its continuity takes (for i, for j): the reverse form P_i B_j + P_j B_i with
+    B_j for i and B_i for j (Zhang, Adams and Hu 2024), or the mean form (P_i + P_j) L_ij
+    with L_ij = ((A_i + A_j) / 2)^-1 for both (A the blended M). Either pairs its momentum
+    with its continuity so that the pair's work is the fluid's elastic energy."""
+    if mean_form:
+        a0 = F(0.5) * (bi0 + bj0)
+        a1 = F(0.5) * (bi1 + bj1)
+        a2 = F(0.5) * (bi2 + bj2)
+        idet = F(1.0) / (a0 * a2 - a1 * a1)
+        l0 = a2 * idet
+        l1 = -a1 * idet
+        l2 = a0 * idet
+        s = pi_ + pj_
+        return s * l0, s * l1, s * l2, l0, l1, l2, l0, l1, l2
+    return (pi_ * bj0 + pj_ * bi0, pi_ * bj1 + pj_ * bi1, pi_ * bj2 + pj_ * bi2,
+            bj0, bj1, bj2, bi0, bi1, bi2)
+
+
+
+def corrected_terms(i, j, pri, prj, vis, cu, cw, gxk, gzk, corr, gc, need_j):
+    """A pair's continuity and pressure terms with the correction pass's rows ``corr``:
+    (cont_i, cont_j, fx_i, fz_i, fx_j, fz_j), cont the continuity sum's term and f the
+    pressure-plus-viscous vector subtracted from i's sum (added to j's). The split's
+    pressures are the receiver's: p - s p_h with s of the particle that takes the term.
+    ``vis``: Monaghan's Pi_ij (0 for a receding pair); gxk, gzk: grad_i W_ij."""
+    si = F(corr[i, 3])
+    sj = F(corr[j, 3])
+    hi = F(corr[i, 4])
+    hj = F(corr[j, 4])
+    pii = pri - si * hi
+    pji = prj - si * hj
+    if gc == 0:
+        cont = cu * gxk + cw * gzk
+        a = pii + pji - vis
+        fxi = a * gxk
+        fzi = a * gzk
+        if not need_j or sj == si:
+            return cont, cont, fxi, fzi, fxi, fzi
+        b = (pri - sj * hi) + (prj - sj * hj) - vis
+        return cont, cont, fxi, fzi, b * gxk, b * gzk
+    mean_form = gc == 2
+    bi0 = F(corr[i, 0])
+    bi1 = F(corr[i, 1])
+    bi2 = F(corr[i, 2])
+    bj0 = F(corr[j, 0])
+    bj1 = F(corr[j, 1])
+    bj2 = F(corr[j, 2])
+    m0, m1, m2, ci0, ci1, ci2, cj0, cj1, cj2 = pair_matrix(bi0, bi1, bi2, bj0, bj1, bj2,
+                                                           pii, pji, mean_form)
+    conti = cu * (ci0 * gxk + ci1 * gzk) + cw * (ci1 * gxk + ci2 * gzk)
+    fxi = m0 * gxk + m1 * gzk - vis * gxk
+    fzi = m1 * gxk + m2 * gzk - vis * gzk
+    if not need_j:
+        return conti, conti, fxi, fzi, fxi, fzi
+    contj = cu * (cj0 * gxk + cj1 * gzk) + cw * (cj1 * gxk + cj2 * gzk)
+    if sj == si:
+        return conti, contj, fxi, fzi, fxi, fzi
+    n0, n1, n2, _, _, _, _, _, _ = pair_matrix(bi0, bi1, bi2, bj0, bj1, bj2,
+                                               pri - sj * hi, prj - sj * hj, mean_form)
+    return conti, contj, fxi, fzi, n0 * gxk + n1 * gzk - vis * gxk, n1 * gxk + n2 * gzk - vis * gzk
+
 # ---------------------------------------------------------------- EOS (rates.py)
 def eos_at(i, rho, rho0, c0, gz, p, cs, pr, irho, hq):
     b = rho0 * c0 * c0 / 7.0
@@ -122,9 +213,12 @@ def eos_at(i, rho, rho0, c0, gz, p, cs, pr, irho, hq):
 
 
 # ---------------------------------------------------------------- the gather pass (rates.py)
-def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz,
+def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz, period,
                    h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
-                   ax, az, drho, xu, xw, mu_max):
+                   corr, gc, rho_g, ax, az, drho, xu, xw, mu_max):
+    """``corr``: the correction pass's rows (:func:`correction_at`), read only with ``gc``
+    (0 off, 1 the reverse pair form, 2 the mean form) or ``rho_g`` (rho0 g of the
+    hydrostatic split; 0 off) on: with both off, any array (the plain pair terms)."""
     hf = F(h)
     h2 = h * h
     r2max = 4.0 * h2
@@ -135,7 +229,7 @@ def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start,
     awf = F(alpha_wall)
     dd = 2.0 * delta * h * c0
     xsph = eps != 0.0
-    xa, xb, za, zb = cell_window(cell[i], nx, nz)
+    xa, xb, za, zb = cell_window(cell[i], nx, nz, period)
     xi = x[i]
     zi = z[i]
     ui = u[i]
@@ -150,6 +244,7 @@ def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start,
     pri = F(pr[i])
     ci = F(cs[i])
     hqi = F(hq[i])
+    plain = gc == 0 and rho_g == 0.0
     sax = 0.0
     saz = 0.0
     sdr = 0.0
@@ -158,9 +253,10 @@ def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start,
     smu = 0.0
     sdd = 0.0
     for rx in range(xa, xb + 1):
-        j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+        col, sh = column_wrap(rx, nx, period)
+        j0, j1 = column_slice(cell_start, col, za, zb, nz)
         for j in range(j0, j1):
-            dx = F(xi - x[j])
+            dx = F(xi - x[j] - sh)
             dz = F(zi - z[j])
             r2 = dx * dx + dz * dz
             if r2 >= r2max:
@@ -171,22 +267,33 @@ def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start,
             dw = F(wi - w[j])
             vr = du * dx + dw * dz
             if xsu is not None:
-                sdr += (F(uci - u[j] - xsu[j]) * dx + F(wci - w[j] - xsw[j]) * dz) * f
+                cu = F(uci - u[j] - xsu[j])
+                cw = F(wci - w[j] - xsw[j])
             else:
-                sdr += vr * f
+                cu = du
+                cw = dw
             mu = viscous_mu(vr, r2, hf, eta2)
-            pij = pri + F(pr[j])
             kj = kind[j]
             moving = is_moving(kj)
+            vis = F(0.0)
             if vr < F(0.0):
                 a_ij = af if moving else awf
-                pij -= viscous_pi(a_ij, ci, F(cs[j]), rhoif, F(rho[j]), mu)
+                vis = viscous_pi(a_ij, ci, F(cs[j]), rhoif, F(rho[j]), mu)
                 if -mu > smu:
                     smu = -mu
             elif mu > smu:
                 smu = mu
-            sax -= pij * f * dx
-            saz -= pij * f * dz
+            if plain:
+                sdr += (cu * dx + cw * dz) * f
+                pij = pri + F(pr[j]) - vis
+                sax -= pij * f * dx
+                saz -= pij * f * dz
+            else:
+                cont, _, fx, fz, _, _ = corrected_terms(i, j, pri, F(pr[j]), vis, cu, cw,
+                                                        f * dx, f * dz, corr, gc, False)
+                sdr += cont
+                sax -= fx
+                saz -= fz
             if moving:
                 if xsph:
                     wk = xsph_weight(q, adf, rhoif, F(rho[j]))
@@ -196,31 +303,34 @@ def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start,
                     sdd += diffusion(F(rhoi - rho[j]), F(irho[j]), hqi, F(hq[j]), dz) * f
     ax[i] = mass * sax
     az[i] = mass * saz
+    if rho_g > 0.0:
+        az[i] += corr[i, 3] * rho_g * irho[i]   # the split's exact part, -grad p_h / rho_i
     drho[i] = mass * (sdr + dd * sdd)
     xu[i] = eps * mass * sxu
     xw[i] = eps * mass * sxw
     mu_max[i] = smu
 
 
-def wall_rates_at(i, x, z, u, w, kind, cell, cell_start, nx, nz, h, mass, alpha_d, xsu, xsw,
+def wall_rates_at(i, x, z, u, w, kind, cell, cell_start, nx, nz, period, h, mass, alpha_d, xsu, xsw,
                   ax, az, drho, xu, xw, mu_max):
     hf = F(h)
     r2max = 4.0 * h * h
     inv_h = F(1.0 / h)
     adf = F(alpha_d)
-    xa, xb, za, zb = cell_window(cell[i], nx, nz)
+    xa, xb, za, zb = cell_window(cell[i], nx, nz, period)
     xi = x[i]
     zi = z[i]
     ui = u[i]
     wi = w[i]
     sdr = 0.0
     for rx in range(xa, xb + 1):
-        j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+        col, sh = column_wrap(rx, nx, period)
+        j0, j1 = column_slice(cell_start, col, za, zb, nz)
         for j in range(j0, j1):
             kj = kind[j]
             if kj == WALL or kj == PADDLE or kj == WALL_IMPOSED:
                 continue
-            dx = F(xi - x[j])
+            dx = F(xi - x[j] - sh)
             dz = F(zi - z[j])
             r2 = dx * dx + dz * dz
             if r2 >= r2max:
@@ -238,18 +348,18 @@ def wall_rates_at(i, x, z, u, w, kind, cell, cell_start, nx, nz, h, mass, alpha_
     mu_max[i] = 0.0
 
 
-def rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz,
-             h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
+def rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz, period,
+             h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw, corr, gc, rho_g,
              ax, az, drho, xu, xw, mu_max):
     """Fluid i: pressure + viscous acceleration, continuity, XSPH, mu_max; wall or paddle i:
     continuity from fluid and buffer neighbours; other kinds: nothing."""
     ki = kind[i]
     if ki == FLUID:
         fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz,
-                       h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
-                       ax, az, drho, xu, xw, mu_max)
+                       period, h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
+                       corr, gc, rho_g, ax, az, drho, xu, xw, mu_max)
     elif ki == WALL or ki == PADDLE:
-        wall_rates_at(i, x, z, u, w, kind, cell, cell_start, nx, nz, h, mass, alpha_d,
+        wall_rates_at(i, x, z, u, w, kind, cell, cell_start, nx, nz, period, h, mass, alpha_d,
                       xsu, xsw, ax, az, drho, xu, xw, mu_max)
     else:
         ax[i] = 0.0
@@ -268,15 +378,16 @@ def accel2(axi, azi, gx, gz):
 
 
 # ---------------------------------------------------------------- kernel sums, Shepard
-def kernel_sums(i, x, z, rho, cell, cell_start, nx, nz, h, alpha_d):
+def kernel_sums(i, x, z, rho, cell, cell_start, nx, nz, period, h, alpha_d):
     r2max = 4.0 * h * h
-    xa, xb, za, zb = cell_window(cell[i], nx, nz)
+    xa, xb, za, zb = cell_window(cell[i], nx, nz, period)
     num = 0.0
     den = 0.0
     for rx in range(xa, xb + 1):
-        j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+        col, sh = column_wrap(rx, nx, period)
+        j0, j1 = column_slice(cell_start, col, za, zb, nz)
         for j in range(j0, j1):
-            dx = x[i] - x[j]
+            dx = x[i] - x[j] - sh
             dz = z[i] - z[j]
             r2 = dx * dx + dz * dz
             if r2 < r2max:
@@ -286,16 +397,85 @@ def kernel_sums(i, x, z, rho, cell, cell_start, nx, nz, h, alpha_d):
     return num, den
 
 
-def shepard_at(i, x, z, rho, kind, cell, cell_start, nx, nz, h, alpha_d, out):
+def shepard_at(i, x, z, rho, kind, cell, cell_start, nx, nz, period, h, alpha_d, out):
     if kind[i] != FLUID:
         out[i] = rho[i]
         return
-    num, den = kernel_sums(i, x, z, rho, cell, cell_start, nx, nz, h, alpha_d)
+    num, den = kernel_sums(i, x, z, rho, cell, cell_start, nx, nz, period, h, alpha_d)
     out[i] = num / den
 
 
+# ---------------------------------------------------------------- gradient correction
+def correction_at(i, x, z, rho, kind, cell, cell_start, nx, nz, period, h, mass, alpha_d,
+                  theta, mean_form, taper, rho_g, z_s, out):
+    """Row i of the correction pass: out[i, 0:3] the blended correction (xx, xz, zz), out[i,
+    3] the hydrostatic split's weight s_i, out[i, 4] p_h(z_i) / rho_i^2.
+
+    M_i = sum_j V_j (r_j - r_i) (x) grad_i W_ij over every neighbour; the weight t_i =
+    theta w_i, with w_i = 1 where the kernel sum is at least GC_C and det M_i at least
+    GC_DET (0 elsewhere), or w_i = det M_i / (det M_i + GC_TAPER) with ``taper``; t_i = 0 for
+    a particle with a wall or paddle particle within 2h. The reverse form stores B_i = I +
+    t_i (M_i^-1 - I), the mean form A_i = I + t_i (M_i - I). Other kinds: I, s = 0."""
+    out[i, 0] = 1.0
+    out[i, 1] = 0.0
+    out[i, 2] = 1.0
+    out[i, 3] = 0.0
+    out[i, 4] = rho_g * (z_s - z[i]) / (rho[i] * rho[i])
+    if kind[i] != FLUID:
+        return
+    r2max = 4.0 * h * h
+    inv_h = 1.0 / h
+    xa, xb, za, zb = cell_window(cell[i], nx, nz, period)
+    xi = x[i]
+    zi = z[i]
+    sc = 0.0
+    mxx = 0.0
+    mxz = 0.0
+    mzz = 0.0
+    walls = False
+    for rx in range(xa, xb + 1):
+        col, sh = column_wrap(rx, nx, period)
+        j0, j1 = column_slice(cell_start, col, za, zb, nz)
+        for j in range(j0, j1):
+            dx = xi - x[j] - sh
+            dz = zi - z[j]
+            r2 = dx * dx + dz * dz
+            if r2 >= r2max:
+                continue
+            q = math.sqrt(r2) * inv_h
+            vj = mass / rho[j]
+            sc += vj * kernel_w(q, alpha_d)
+            f = vj * kernel_f(q, alpha_d, h)
+            mxx -= f * dx * dx
+            mxz -= f * dx * dz
+            mzz -= f * dz * dz
+            if not is_moving(kind[j]):
+                walls = True
+    s = ((z_s - zi) * inv_h - SPLIT_H0) / (SPLIT_H1 - SPLIT_H0)
+    out[i, 3] = 0.0 if s < 0.0 else (1.0 if s > 1.0 else s)
+    if theta == 0.0 or walls:
+        return
+    det = mxx * mzz - mxz * mxz
+    if det <= 0.0:
+        return
+    if taper:
+        t = theta * det / (det + GC_TAPER)
+    elif sc >= GC_C and det >= GC_DET:
+        t = theta
+    else:
+        return
+    if mean_form:
+        out[i, 0] = 1.0 + t * (mxx - 1.0)
+        out[i, 1] = t * mxz
+        out[i, 2] = 1.0 + t * (mzz - 1.0)
+    else:
+        out[i, 0] = 1.0 + t * (mzz / det - 1.0)
+        out[i, 1] = -t * mxz / det
+        out[i, 2] = 1.0 + t * (mxx / det - 1.0)
+
+
 # ---------------------------------------------------------------- extrapolated walls (walls.py)
-def wall_pressure_at(i, x, z, rho, p, kind, cell, cell_start, nx, nz, h, alpha_d,
+def wall_pressure_at(i, x, z, rho, p, kind, cell, cell_start, nx, nz, period, h, alpha_d,
                      rho0, c0, gx, gz, paddle_ax, paddle_az, cs, pr, irho, hq):
     ki = kind[i]
     if ki != WALL and ki != PADDLE:
@@ -310,18 +490,19 @@ def wall_pressure_at(i, x, z, rho, p, kind, cell, cell_start, nx, nz, h, alpha_d
     else:
         bx = gx
         bz = gz
-    xa, xb, za, zb = cell_window(cell[i], nx, nz)
+    xa, xb, za, zb = cell_window(cell[i], nx, nz, period)
     xi = x[i]
     zi = z[i]
     sw = 0.0
     sp = 0.0
     for rx in range(xa, xb + 1):
-        j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+        col, sh = column_wrap(rx, nx, period)
+        j0, j1 = column_slice(cell_start, col, za, zb, nz)
         for j in range(j0, j1):
             kj = kind[j]
             if not is_moving(kj):
                 continue
-            dx = xi - x[j]
+            dx = xi - x[j] - sh
             dz = zi - z[j]
             r2 = dx * dx + dz * dz
             if r2 >= r2max:
@@ -346,7 +527,7 @@ def wall_pressure_at(i, x, z, rho, p, kind, cell, cell_start, nx, nz, h, alpha_d
 
 
 # ---------------------------------------------------------------- shifting (shifting.py)
-def shift_sums_at(i, x, z, u, w, rho, kind, cell, cell_start, nx, nz, h, mass, alpha_d, out):
+def shift_sums_at(i, x, z, u, w, rho, kind, cell, cell_start, nx, nz, period, h, mass, alpha_d, out):
     if kind[i] != FLUID:
         out[i, 0] = 2.0
         for c in range(1, 9):
@@ -354,7 +535,7 @@ def shift_sums_at(i, x, z, u, w, rho, kind, cell, cell_start, nx, nz, h, mass, a
         return
     r2max = 4.0 * h * h
     inv_h = 1.0 / h
-    xa, xb, za, zb = cell_window(cell[i], nx, nz)
+    xa, xb, za, zb = cell_window(cell[i], nx, nz, period)
     xi = x[i]
     zi = z[i]
     ui = u[i]
@@ -370,9 +551,10 @@ def shift_sums_at(i, x, z, u, w, rho, kind, cell, cell_start, nx, nz, h, mass, a
     srx = 0.0
     srz = 0.0
     for rx in range(xa, xb + 1):
-        j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+        col, sh = column_wrap(rx, nx, period)
+        j0, j1 = column_slice(cell_start, col, za, zb, nz)
         for j in range(j0, j1):
-            dx = xi - x[j]
+            dx = xi - x[j] - sh
             dz = zi - z[j]
             r2 = dx * dx + dz * dz
             if r2 >= r2max:
@@ -406,7 +588,7 @@ def shift_sums_at(i, x, z, u, w, rho, kind, cell, cell_start, nx, nz, h, mass, a
     out[i, 8] = srz
 
 
-def shift_of_at(i, x, z, kind, cell, cell_start, nx, nz, h, dp, a, sums, shift):
+def shift_of_at(i, x, z, kind, cell, cell_start, nx, nz, period, h, dp, a, sums, shift):
     shift[i, 0] = 0.0
     shift[i, 1] = 0.0
     if kind[i] != FLUID or sums[i, 0] < FREE_C:
@@ -420,13 +602,14 @@ def shift_of_at(i, x, z, kind, cell, cell_start, nx, nz, h, dp, a, sums, shift):
     sz = -coef * gcz
     surface = sums[i, 0] < SURFACE_C
     if not surface:
-        xa, xb, za, zb = cell_window(cell[i], nx, nz)
+        xa, xb, za, zb = cell_window(cell[i], nx, nz, period)
         for rx in range(xa, xb + 1):
-            j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+            col, sh = column_wrap(rx, nx, period)
+            j0, j1 = column_slice(cell_start, col, za, zb, nz)
             for j in range(j0, j1):
                 if sums[j, 0] >= SURFACE_C:
                     continue
-                dx = x[i] - x[j]
+                dx = x[i] - x[j] - sh
                 dz = z[i] - z[j]
                 if dx * dx + dz * dz < r2max:
                     surface = True
@@ -569,6 +752,15 @@ def reflect_at(i, x, z, u, w, uh, wh, kind, xlo, xhi, zlo, holes):
     return count
 
 
+def wrap_at(i, x, x0, period):
+    """A particle that left a periodic domain [x0, x0 + period) comes back in at the other
+    end."""
+    if x[i] < x0:
+        x[i] += period
+    elif x[i] >= x0 + period:
+        x[i] -= period
+
+
 # ---------------------------------------------------------------- sponge (parts/sponge.py)
 def sponge_at(i, x, u, w, kind, ax, az, x_s, l_s, alpha_s, u_t):
     if kind[i] == FLUID and x[i] > x_s and x[i] < x_s + l_s:
@@ -578,17 +770,18 @@ def sponge_at(i, x, u, w, kind, ax, az, x_s, l_s, alpha_s, u_t):
 
 
 # ---------------------------------------------------------------- probes (probes.py)
-def fluid_fraction(px, pz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz, h, mass,
+def fluid_fraction(px, pz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz, period, h, mass,
                    alpha_d):
-    xa, xb, za, zb = cell_window(point_cell(px, pz, x0, z0, inv_s, nx, nz), nx, nz)
+    xa, xb, za, zb = cell_window(point_cell(px, pz, x0, z0, inv_s, nx, nz), nx, nz, period)
     r2max = 4.0 * h * h
     s = 0.0
     for rx in range(xa, xb + 1):
-        j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+        col, sh = column_wrap(rx, nx, period)
+        j0, j1 = column_slice(cell_start, col, za, zb, nz)
         for j in range(j0, j1):
             if kind[j] != FLUID:
                 continue
-            dx = px - x[j]
+            dx = px - x[j] - sh
             dz = pz - z[j]
             r2 = dx * dx + dz * dz
             if r2 < r2max:
@@ -596,15 +789,15 @@ def fluid_fraction(px, pz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz, h
     return s
 
 
-def gauge_at(g, gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz,
+def gauge_at(g, gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz, period,
              h, mass, alpha_d, out):
-    prev = fluid_fraction(gx[g], ztop, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz,
+    prev = fluid_fraction(gx[g], ztop, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz, period,
                           h, mass, alpha_d)
     zs = math.nan
     zc = ztop
     while zc > zbot:
         zn = zc - dz
-        fn = fluid_fraction(gx[g], zn, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz,
+        fn = fluid_fraction(gx[g], zn, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz, period,
                             h, mass, alpha_d)
         if fn >= 0.5:
             if prev >= 0.5:
@@ -617,20 +810,21 @@ def gauge_at(g, gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s, 
     out[g] = zs
 
 
-def point_at(k, px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, nx, nz,
+def point_at(k, px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, nx, nz, period,
              h, mass, alpha_d, out_u, out_w, out_p):
     r2max = 4.0 * h * h
-    xa, xb, za, zb = cell_window(point_cell(px[k], pz[k], x0, z0, inv_s, nx, nz), nx, nz)
+    xa, xb, za, zb = cell_window(point_cell(px[k], pz[k], x0, z0, inv_s, nx, nz), nx, nz, period)
     su = 0.0
     sw = 0.0
     sp = 0.0
     s = 0.0
     for rx in range(xa, xb + 1):
-        j0, j1 = column_slice(cell_start, rx, za, zb, nz)
+        col, sh = column_wrap(rx, nx, period)
+        j0, j1 = column_slice(cell_start, col, za, zb, nz)
         for j in range(j0, j1):
             if kind[j] != FLUID:
                 continue
-            dx = px[k] - x[j]
+            dx = px[k] - x[j] - sh
             dz = pz[k] - z[j]
             r2 = dx * dx + dz * dz
             if r2 < r2max:

@@ -63,7 +63,7 @@ class DeviceLoops:
         self._gauge_buffers = {}   # by gauge count: the gauges' x and their result
 
     def sample_gauges(self, gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s,
-                      nx, nz, h, mass, alpha_d, out):
+                      nx, nz, period, h, mass, alpha_d, out):
         """Called every step by an absorbing piston: its device buffers are kept, and only
         the gauges' x go in and their heights come out."""
         n = gx.shape[0]
@@ -73,7 +73,7 @@ class DeviceLoops:
         d_gx, d_out = self._gauge_buffers[n]
         d_gx.copy_to_device(np.ascontiguousarray(gx, dtype=np.float64))
         self.f.k_gauges[_blocks(n), K.BLOCK](d_gx, ztop, zbot, dz, x, z, rho, kind, cell_start,
-                                            x0, z0, inv_s, nx, nz, h, mass, alpha_d, d_out)
+                                            x0, z0, inv_s, nx, nz, period, h, mass, alpha_d, d_out)
         d_out.copy_to_host(out)
 
     def sponge_forces(self, x, u, w, kind, ax, az, x_s, l_s, alpha_s, u_t):
@@ -101,7 +101,7 @@ class HostView:
         self.kind = sim.d_kind.copy_to_host()
         self.pid = sim.d_pid.copy_to_host()
         g = sim.grid
-        self.grid = types.SimpleNamespace(x0=g.x0, z0=g.z0, s=g.s, nx=g.nx, nz=g.nz,
+        self.grid = types.SimpleNamespace(x0=g.x0, z0=g.z0, s=g.s, nx=g.nx, nz=g.nz, period=g.period,
                                           cell_start=sim.d_cell_start.copy_to_host())
         self.cell_start = self.grid.cell_start
         self.loops = sim.cpu_loops
@@ -175,6 +175,9 @@ class CudaSimulation(Simulation):
         self.d_bounds = cuda.device_array(2, np.float64)
         self.d_reflected = cuda.to_device(np.zeros(1, np.int64))
         self.d_holes = cuda.to_device(np.ascontiguousarray(self.bed_holes))
+        # the correction pass's rows (unread with the correction and the split off)
+        corr = self.__dict__.get("_corr")
+        self.d_corr = cuda.to_device(corr if corr is not None else np.zeros((1, 5)))
         if self.shifting > 0:
             self.d_shift_sums = cuda.to_device(self._shift_sums)
             self.d_shift = cuda.to_device(self._shift)
@@ -255,13 +258,13 @@ class CudaSimulation(Simulation):
         self._paddle_prev = (self.paddle_u, self.paddle_w)
         self.fam.k_wall_pressure[_blocks(self.n), K.BLOCK](
             S[0], S[1], S[4], self.d_p, self.d_kind, self.d_cell, self.d_cell_start, g.nx,
-            g.nz, k.h, self.alpha_d, k.rho0, k.c0, self.gx, self.gz, pax, paz, self.d_cs,
+            g.nz, g.period, k.h, self.alpha_d, k.rho0, k.c0, self.gx, self.gz, pax, paz, self.d_cs,
             self.d_pr, self.d_irho, self.d_hq)
 
     def shepard(self):
         g, k, S, bn = self.grid, self.k, self.d_S, _blocks(self.n)
         self.fam.k_shepard[bn, K.BLOCK](S[0], S[1], S[4], self.d_kind, self.d_cell,
-                                        self.d_cell_start, g.nx, g.nz, k.h, self.alpha_d,
+                                        self.d_cell_start, g.nx, g.nz, g.period, k.h, self.alpha_d,
                                         self.d_rho_f)
         self.fam.k_take_density[bn, K.BLOCK](S[4], S[7], self.d_rho_f, self.integrator == "kdk")
 
@@ -269,10 +272,10 @@ class CudaSimulation(Simulation):
         g, k, S, bn = self.grid, self.k, self.d_S, _blocks(self.n)
         f = self.fam
         f.k_shift_sums[bn, K.BLOCK](S[0], S[1], S[2], S[3], S[4], self.d_kind, self.d_cell,
-                                    self.d_cell_start, g.nx, g.nz, k.h, k.mass, self.alpha_d,
+                                    self.d_cell_start, g.nx, g.nz, g.period, k.h, k.mass, self.alpha_d,
                                     self.d_shift_sums)
         f.k_shift_of[bn, K.BLOCK](S[0], S[1], self.d_kind, self.d_cell, self.d_cell_start,
-                                  g.nx, g.nz, k.h, k.dp, self.shifting, self.d_shift_sums,
+                                  g.nx, g.nz, g.period, k.h, k.dp, self.shifting, self.d_shift_sums,
                                   self.d_shift)
         f.k_shift_apply[bn, K.BLOCK](S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7],
                                      self.d_shift_sums, self.d_shift)
@@ -284,9 +287,17 @@ class CudaSimulation(Simulation):
         g, k, S = self.grid, self.k, self.d_S
         self.fam_pairs.k_rates[_blocks(self.n), K.BLOCK](
             S[0], S[1], S[2], S[3], S[4], self.d_pr, self.d_cs, self.d_irho, self.d_hq,
-            self.d_kind, self.d_cell, self.d_cell_start, g.nx, g.nz, k.h, k.mass, k.alpha,
+            self.d_kind, self.d_cell, self.d_cell_start, g.nx, g.nz, g.period, k.h, k.mass, k.alpha,
             self.alpha_wall, k.eps, self.alpha_d, self.delta, k.c0, self.d_xs[0],
-            self.d_xs[1], self.d_ax, self.d_az, self.d_drho, self.d_xu, self.d_xw, self.d_mu)
+            self.d_xs[1], self.d_corr, self.gc, self.rho_g, self.d_ax, self.d_az, self.d_drho,
+            self.d_xu, self.d_xw, self.d_mu)
+
+    def correct(self):
+        g, k, S = self.grid, self.k, self.d_S
+        self.fam.k_correction[_blocks(self.n), K.BLOCK](
+            S[0], S[1], S[4], self.d_kind, self.d_cell, self.d_cell_start, g.nx, g.nz,
+            g.period, k.h, k.mass, self.alpha_d, self.gc_theta, self.gc == 2, self.gc_taper,
+            self.rho_g, self.z_still, self.d_corr)
 
     def step_bounds(self):
         self.fam.k_fill[1, K.BLOCK](self.d_bounds, 0.0)
@@ -309,6 +320,8 @@ class CudaSimulation(Simulation):
         if self.xsph_continuity:
             f.k_copy[bn, K.BLOCK](self.d_xu, self.d_xs[0])
             f.k_copy[bn, K.BLOCK](self.d_xw, self.d_xs[1])
+        if self.period:
+            f.k_wrap[bn, K.BLOCK](S[0], self.grid.x0, self.period)
         if self.reflect:
             f.k_reflect[bn, K.BLOCK](S[0], S[1], S[2], S[3], S[5], S[6], self.d_kind,
                                      *self.reflect_box, self.d_holes, self.d_reflected)

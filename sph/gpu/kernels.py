@@ -103,18 +103,18 @@ def k_eos(rho, rho0, c0, gz, p, cs, pr, irho, hq):
         eos_at(i, rho, rho0, c0, gz, p, cs, pr, irho, hq)  # noqa: F821
 
 
-def k_wall_pressure(x, z, rho, p, kind, cell, cell_start, nx, nz, h, alpha_d, rho0, c0, gx,
+def k_wall_pressure(x, z, rho, p, kind, cell, cell_start, nx, nz, period, h, alpha_d, rho0, c0, gx,
                     gz, paddle_ax, paddle_az, cs, pr, irho, hq):
     i = cuda.grid(1)
     if i < x.shape[0]:
-        wall_pressure_at(i, x, z, rho, p, kind, cell, cell_start, nx, nz, h, alpha_d,  # noqa: F821
+        wall_pressure_at(i, x, z, rho, p, kind, cell, cell_start, nx, nz, period, h, alpha_d,  # noqa: F821
                          rho0, c0, gx, gz, paddle_ax, paddle_az, cs, pr, irho, hq)
 
 
-def k_shepard(x, z, rho, kind, cell, cell_start, nx, nz, h, alpha_d, out):
+def k_shepard(x, z, rho, kind, cell, cell_start, nx, nz, period, h, alpha_d, out):
     i = cuda.grid(1)
     if i < x.shape[0]:
-        shepard_at(i, x, z, rho, kind, cell, cell_start, nx, nz, h, alpha_d, out)  # noqa: F821
+        shepard_at(i, x, z, rho, kind, cell, cell_start, nx, nz, period, h, alpha_d, out)  # noqa: F821
 
 
 def k_take_density(rho, rhoh, rho_f, kdk):
@@ -126,17 +126,17 @@ def k_take_density(rho, rhoh, rho_f, kdk):
         rho[i] = rho_f[i]
 
 
-def k_shift_sums(x, z, u, w, rho, kind, cell, cell_start, nx, nz, h, mass, alpha_d, out):
+def k_shift_sums(x, z, u, w, rho, kind, cell, cell_start, nx, nz, period, h, mass, alpha_d, out):
     i = cuda.grid(1)
     if i < x.shape[0]:
-        shift_sums_at(i, x, z, u, w, rho, kind, cell, cell_start, nx, nz, h, mass,  # noqa: F821
+        shift_sums_at(i, x, z, u, w, rho, kind, cell, cell_start, nx, nz, period, h, mass,  # noqa: F821
                       alpha_d, out)
 
 
-def k_shift_of(x, z, kind, cell, cell_start, nx, nz, h, dp, a, sums, shift):
+def k_shift_of(x, z, kind, cell, cell_start, nx, nz, period, h, dp, a, sums, shift):
     i = cuda.grid(1)
     if i < x.shape[0]:
-        shift_of_at(i, x, z, kind, cell, cell_start, nx, nz, h, dp, a, sums, shift)  # noqa: F821
+        shift_of_at(i, x, z, kind, cell, cell_start, nx, nz, period, h, dp, a, sums, shift)  # noqa: F821
 
 
 def k_shift_apply(x, z, u, w, rho, uh, wh, rhoh, sums, shift):
@@ -145,14 +145,28 @@ def k_shift_apply(x, z, u, w, rho, uh, wh, rhoh, sums, shift):
         shift_apply_at(i, x, z, u, w, rho, uh, wh, rhoh, sums, shift)  # noqa: F821
 
 
-def k_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz, h, mass,
-            alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw, ax, az, drho, xu, xw,
-            mu_max):
+def k_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz, period, h, mass,
+            alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw, corr, gc, rho_g, ax, az, drho,
+            xu, xw, mu_max):
     i = cuda.grid(1)
     if i < x.shape[0]:
-        rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz,  # noqa: F821
-                 h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
+        rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz, period,  # noqa: F821
+                 h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw, corr, gc, rho_g,
                  ax, az, drho, xu, xw, mu_max)
+
+
+def k_correction(x, z, rho, kind, cell, cell_start, nx, nz, period, h, mass, alpha_d, theta,
+                 mean_form, taper, rho_g, z_s, out):
+    i = cuda.grid(1)
+    if i < x.shape[0]:
+        correction_at(i, x, z, rho, kind, cell, cell_start, nx, nz, period, h, mass,  # noqa: F821
+                      alpha_d, theta, mean_form, taper, rho_g, z_s, out)
+
+
+def k_wrap(x, x0, period):
+    i = cuda.grid(1)
+    if i < x.shape[0]:
+        wrap_at(i, x, x0, period)  # noqa: F821
 
 
 def k_bounds(ax, az, mu_max, kind, gx, gz, out):
@@ -220,17 +234,17 @@ def k_sponge(x, u, w, kind, ax, az, x_s, l_s, alpha_s, u_t):
         sponge_at(i, x, u, w, kind, ax, az, x_s, l_s, alpha_s, u_t)  # noqa: F821
 
 
-def k_gauges(gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz, h,
+def k_gauges(gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz, period, h,
              mass, alpha_d, out):
     g = cuda.grid(1)
     if g < gx.shape[0]:
         gauge_at(g, gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx,  # noqa: F821
-                 nz, h, mass, alpha_d, out)
+                 nz, period, h, mass, alpha_d, out)
 
 
 KERNELS = (k_fill, k_cells, k_scan, k_scatter, k_order_cells, k_gather_rows, k_gather_int,
            k_eos, k_wall_pressure, k_shepard, k_take_density, k_shift_sums, k_shift_of,
-           k_shift_apply, k_rates, k_bounds, k_kdk, k_verlet, k_copy, k_reflect, k_sponge,
+           k_shift_apply, k_rates, k_correction, k_wrap, k_bounds, k_kdk, k_verlet, k_copy, k_reflect, k_sponge,
            k_gauges)
 PAIR_KERNELS = ("k_rates",)
 

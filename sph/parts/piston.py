@@ -254,7 +254,7 @@ class Piston(Part):
         ztop = self.d + 4 * self.c["H"] + 2 * k.h
         sim.loops.sample_gauges(self._g, ztop, -0.5 * k.dp, 0.25 * k.dp, sim.S[0], sim.S[1],
                                 sim.S[4], sim.kind, sim.cell_start, g.x0, g.z0, 1.0 / g.s,
-                                g.nx, g.nz, k.h, k.mass, sim.alpha_d, self._eta)
+                                g.nx, g.nz, g.period, k.h, k.mass, sim.alpha_d, self._eta)
         e = self._eta[0] - self.d
         return 0.0 if not math.isfinite(e) else e
 

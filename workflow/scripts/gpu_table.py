@@ -131,7 +131,7 @@ def pair_counts(dp=0.01, h_over_dp=2.5, length=0.4, depth=0.2):
     C.n = dict.fromkeys(C.n, 0)
     C.reads = 0
     for i in pick:
-        xa, xb, za, zb = fam.cell_window(int(sim.cell[i]), g.nx, g.nz)
+        xa, xb, za, zb = fam.cell_window(int(sim.cell[i]), g.nx, g.nz, g.period)
         for rx in range(xa, xb + 1):
             j0, j1 = g.cell_start[rx * g.nz + za], g.cell_start[rx * g.nz + zb]
             d2 = (x[j0:j1] - x[i]) ** 2 + (z[j0:j1] - z[i]) ** 2
@@ -139,9 +139,10 @@ def pair_counts(dp=0.01, h_over_dp=2.5, length=0.4, depth=0.2):
             near += int(np.sum(d2 < 4 * k.h * k.h))
         fam.fluid_rates_at(int(i), arrs["x"], arrs["z"], arrs["u"], arrs["w"], arrs["rho"],
                            arrs["pr"], arrs["cs"], arrs["irho"], arrs["hq"], kind, sim.cell,
-                           g.cell_start, g.nx, g.nz, Fl(k.h), Fl(k.mass), Fl(k.alpha),
+                           g.cell_start, g.nx, g.nz, g.period, Fl(k.h), Fl(k.mass), Fl(k.alpha),
                            Fl(sim.alpha_wall), Fl(k.eps), Fl(sim.alpha_d), Fl(sim.delta),
-                           Fl(k.c0), None, None, *zero)
+                           Fl(k.c0), None, None, np.zeros((1, 5)), 0, 0.0,
+                           *zero)
     return {"particles_counted": len(pick), "candidates_per_particle": cand / len(pick),
             "neighbours_per_particle": near / len(pick),
             "ops_per_particle": {kk: v / len(pick) for kk, v in C.n.items()},
