@@ -234,14 +234,20 @@ class Simulation:
         equation_of_state(self.S[4], self.k.rho0, self.k.c0, self.gz, self.p, self.cs, self.pr,
                           self.irho, self.hq)
 
-    def wall_pressure(self):
-        g, k, S = self.grid, self.k, self.S
+    def paddle_acceleration(self):
+        """The paddle's acceleration over the last step, from its velocity then and now (the
+        extrapolated walls' hydrostatic term on the paddle); called once a step."""
         if self.dt > 0:
             pax = (self.paddle_u - self._paddle_prev[0]) / self.dt
             paz = (self.paddle_w - self._paddle_prev[1]) / self.dt
         else:
             pax = paz = 0.0
         self._paddle_prev = (self.paddle_u, self.paddle_w)
+        return pax, paz
+
+    def wall_pressure(self):
+        g, k, S = self.grid, self.k, self.S
+        pax, paz = self.paddle_acceleration()
         extrapolate_wall_pressure(S[0], S[1], S[4], self.p, self.kind, self.cell, g.cell_start,
                                   g.nx, g.nz, g.period, k.h, self.alpha_d, k.rho0, k.c0, self.gx, self.gz,
                                   pax, paz, self.cs, self.pr, self.irho, self.hq)

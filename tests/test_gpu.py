@@ -34,7 +34,7 @@ def compile_rows():
 @needs_cuda
 def test_every_kernel_compiles_for_sm80_and_sm90_without_spills(compile_rows):
     from sph.gpu.kernels import KERNELS
-    seen = {(r["kernel"], r["target"]) for r in compile_rows}
+    seen = {(r["kernel"].split("+")[0], r["target"]) for r in compile_rows}
     for k in KERNELS:
         for t in ("sm_80", "sm_90"):
             assert (k.__name__, t) in seen, f"{k.__name__} was not compiled for {t}"
@@ -99,6 +99,11 @@ def _simulate(scene, dp, steps, *sets):
      ["tank.length=0.6", "probes.gauges=[]", "probes.points=[]"]),
     ("config/scenes/wave_alone.yaml", 0.023, 2,
      ["physics.wall_boundary=extrapolated", "physics.shifting=0.05"]),
+    # periodic in x, disordered, the reverse correction and the hydrostatic split
+    ("config/scenes/standing_wave.yaml", 0.0345, 3,
+     ["tank.length=0.69", "parts.standing_wave.wavelength=0.69", "tank.periodic=true",
+      "fluid.jitter=0.2", "physics.gradient_correction=0.5",
+      "physics.hydrostatic_split=true", "probes.gauges=[]"]),
 ])
 def test_cuda_simulator_agrees_with_the_cpu_field_by_field(scene, dp, steps, sets):
     """The cuda backend's kernels (gather pass) against the CPU's (symmetric pass), every

@@ -96,11 +96,12 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
                         smu = 0.0
                         for rx in range(cx, xr + 1):
                             col, sh = column_wrap(rx, nx, period)  # noqa: F821
+                            xs = xi - sh   # the receiver seen from this column's images
                             j0, j1 = column_slice(cell_start, col, za, zb, nz)  # noqa: F821
                             if rx == cx:
                                 j0 = i + 1
                             for j in range(j0, j1):
-                                dx = F(xi - x[j] - sh)  # noqa: F821
+                                dx = F(xs - x[j])  # noqa: F821
                                 dz = F(zi - z[j])  # noqa: F821
                                 r2 = dx * dx + dz * dz
                                 if r2 >= r2max:

@@ -5,12 +5,10 @@ particles (DBC, Dalrymple and Knio 2001): they obey continuity and the EOS, thei
 prescribed; with physics.wall_boundary = extrapolated their pressure comes from the fluid
 instead (core/walls.py). Buffer particles of the current generator have imposed velocity and pressure.
 """
-FLUID = 0
-WALL = 1
-PADDLE = 2
-BUFFER_IN = 3
-BUFFER_OUT = 4
-WALL_IMPOSED = 5
+# the values are the one source's (sph/core/physics.py), where the compiled loops read them
+from .physics import BUFFER_IN, BUFFER_OUT, FLUID, PADDLE, WALL, WALL_IMPOSED
+
+__all__ = ["FLUID", "WALL", "PADDLE", "BUFFER_IN", "BUFFER_OUT", "WALL_IMPOSED", "NAMES"]
 
 NAMES = {
     FLUID: "fluid",

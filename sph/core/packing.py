@@ -49,11 +49,12 @@ def interior_flags(x, z, kind, cell, cell_start, nx, nz, period, h, c, c_surface
         xa, xb, za, zb = cell_window(cell[i], nx, nz, period)
         for rx in range(xa, xb + 1):
             col, sh = column_wrap(rx, nx, period)
+            xs = x[i] - sh   # the receiver seen from this column's images
             j0, j1 = column_slice(cell_start, col, za, zb, nz)
             for j in range(j0, j1):
                 if c[j] >= c_surface:
                     continue
-                dx = x[i] - x[j] - sh
+                dx = xs - x[j]
                 dz = z[i] - z[j]
                 if dx * dx + dz * dz < r2max:
                     ok = 0

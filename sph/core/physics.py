@@ -26,7 +26,7 @@ import math
 F = float   # replaced by each build (sph/core/build.py)
 
 # particle kinds as literals, so that the compiled loops see compile-time constants
-# (sph/core/kinds.py names them)
+# (sph/core/kinds.py gives them their names)
 FLUID = 0
 WALL = 1
 PADDLE = 2
@@ -35,6 +35,14 @@ BUFFER_OUT = 4
 WALL_IMPOSED = 5
 
 CELLS_PER_SUPPORT = 2   # cells across the kernel support 2h; also the window half-width
+
+# whether a build's pair pass can take the correction and the split (read at run time from
+# its gc and rho_g arguments); a build without (the cuda backend's plain kernels) compiles
+# the plain pair terms alone, which keeps its registers (sph/gpu/kernels.py)
+CORRECTED = True
+# likewise whether a build's windows can wrap (a periodic domain, read from ``period``); a
+# build without compiles the clipped window alone
+PERIODIC = True
 
 # particle shifting (sph/core/shifting.py)
 SURFACE_C = 0.9
@@ -60,7 +68,7 @@ def cell_window(c, nx, nz, period):
     ends and :func:`column_wrap` folds them back."""
     cx = c // nz
     cz = c % nz
-    if period > 0.0:
+    if PERIODIC and period > 0.0:
         xa = cx - CELLS_PER_SUPPORT
         xb = cx + CELLS_PER_SUPPORT
     else:
@@ -74,6 +82,8 @@ def cell_window(c, nx, nz, period):
 def column_wrap(rx, nx, period):
     """The grid column of window column rx and the x offset of its particles' images: a
     neighbour j in it is met at x[j] + sh (sh = 0 inside the grid; +-period past its ends)."""
+    if not PERIODIC:
+        return rx, 0.0
     if rx < 0:
         return rx + nx, -period
     if rx >= nx:
@@ -244,7 +254,7 @@ def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start,
     pri = F(pr[i])
     ci = F(cs[i])
     hqi = F(hq[i])
-    plain = gc == 0 and rho_g == 0.0
+    plain = not CORRECTED or (gc == 0 and rho_g == 0.0)
     sax = 0.0
     saz = 0.0
     sdr = 0.0
@@ -254,9 +264,10 @@ def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start,
     sdd = 0.0
     for rx in range(xa, xb + 1):
         col, sh = column_wrap(rx, nx, period)
+        xs = xi - sh   # the receiver seen from this column's images
         j0, j1 = column_slice(cell_start, col, za, zb, nz)
         for j in range(j0, j1):
-            dx = F(xi - x[j] - sh)
+            dx = F(xs - x[j])
             dz = F(zi - z[j])
             r2 = dx * dx + dz * dz
             if r2 >= r2max:
@@ -266,29 +277,34 @@ def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start,
             du = F(ui - u[j])
             dw = F(wi - w[j])
             vr = du * dx + dw * dz
-            if xsu is not None:
-                cu = F(uci - u[j] - xsu[j])
-                cw = F(wci - w[j] - xsw[j])
-            else:
-                cu = du
-                cw = dw
+            if plain:
+                if xsu is not None:
+                    sdr += (F(uci - u[j] - xsu[j]) * dx + F(wci - w[j] - xsw[j]) * dz) * f
+                else:
+                    sdr += vr * f
             mu = viscous_mu(vr, r2, hf, eta2)
+            pij = pri + F(pr[j])
             kj = kind[j]
             moving = is_moving(kj)
             vis = F(0.0)
             if vr < F(0.0):
                 a_ij = af if moving else awf
                 vis = viscous_pi(a_ij, ci, F(cs[j]), rhoif, F(rho[j]), mu)
+                pij -= vis
                 if -mu > smu:
                     smu = -mu
             elif mu > smu:
                 smu = mu
             if plain:
-                sdr += (cu * dx + cw * dz) * f
-                pij = pri + F(pr[j]) - vis
                 sax -= pij * f * dx
                 saz -= pij * f * dz
             else:
+                if xsu is not None:
+                    cu = F(uci - u[j] - xsu[j])
+                    cw = F(wci - w[j] - xsw[j])
+                else:
+                    cu = du
+                    cw = dw
                 cont, _, fx, fz, _, _ = corrected_terms(i, j, pri, F(pr[j]), vis, cu, cw,
                                                         f * dx, f * dz, corr, gc, False)
                 sdr += cont
@@ -303,7 +319,7 @@ def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start,
                     sdd += diffusion(F(rhoi - rho[j]), F(irho[j]), hqi, F(hq[j]), dz) * f
     ax[i] = mass * sax
     az[i] = mass * saz
-    if rho_g > 0.0:
+    if CORRECTED and rho_g > 0.0:
         az[i] += corr[i, 3] * rho_g * irho[i]   # the split's exact part, -grad p_h / rho_i
     drho[i] = mass * (sdr + dd * sdd)
     xu[i] = eps * mass * sxu
@@ -325,12 +341,13 @@ def wall_rates_at(i, x, z, u, w, kind, cell, cell_start, nx, nz, period, h, mass
     sdr = 0.0
     for rx in range(xa, xb + 1):
         col, sh = column_wrap(rx, nx, period)
+        xs = xi - sh   # the receiver seen from this column's images
         j0, j1 = column_slice(cell_start, col, za, zb, nz)
         for j in range(j0, j1):
             kj = kind[j]
             if kj == WALL or kj == PADDLE or kj == WALL_IMPOSED:
                 continue
-            dx = F(xi - x[j] - sh)
+            dx = F(xs - x[j])
             dz = F(zi - z[j])
             r2 = dx * dx + dz * dz
             if r2 >= r2max:
@@ -385,9 +402,10 @@ def kernel_sums(i, x, z, rho, cell, cell_start, nx, nz, period, h, alpha_d):
     den = 0.0
     for rx in range(xa, xb + 1):
         col, sh = column_wrap(rx, nx, period)
+        xs = x[i] - sh   # the receiver seen from this column's images
         j0, j1 = column_slice(cell_start, col, za, zb, nz)
         for j in range(j0, j1):
-            dx = x[i] - x[j] - sh
+            dx = xs - x[j]
             dz = z[i] - z[j]
             r2 = dx * dx + dz * dz
             if r2 < r2max:
@@ -435,9 +453,10 @@ def correction_at(i, x, z, rho, kind, cell, cell_start, nx, nz, period, h, mass,
     walls = False
     for rx in range(xa, xb + 1):
         col, sh = column_wrap(rx, nx, period)
+        xs = xi - sh   # the receiver seen from this column's images
         j0, j1 = column_slice(cell_start, col, za, zb, nz)
         for j in range(j0, j1):
-            dx = xi - x[j] - sh
+            dx = xs - x[j]
             dz = zi - z[j]
             r2 = dx * dx + dz * dz
             if r2 >= r2max:
@@ -497,12 +516,13 @@ def wall_pressure_at(i, x, z, rho, p, kind, cell, cell_start, nx, nz, period, h,
     sp = 0.0
     for rx in range(xa, xb + 1):
         col, sh = column_wrap(rx, nx, period)
+        xs = xi - sh   # the receiver seen from this column's images
         j0, j1 = column_slice(cell_start, col, za, zb, nz)
         for j in range(j0, j1):
             kj = kind[j]
             if not is_moving(kj):
                 continue
-            dx = xi - x[j] - sh
+            dx = xs - x[j]
             dz = zi - z[j]
             r2 = dx * dx + dz * dz
             if r2 >= r2max:
@@ -552,9 +572,10 @@ def shift_sums_at(i, x, z, u, w, rho, kind, cell, cell_start, nx, nz, period, h,
     srz = 0.0
     for rx in range(xa, xb + 1):
         col, sh = column_wrap(rx, nx, period)
+        xs = xi - sh   # the receiver seen from this column's images
         j0, j1 = column_slice(cell_start, col, za, zb, nz)
         for j in range(j0, j1):
-            dx = xi - x[j] - sh
+            dx = xs - x[j]
             dz = zi - z[j]
             r2 = dx * dx + dz * dz
             if r2 >= r2max:
@@ -605,11 +626,12 @@ def shift_of_at(i, x, z, kind, cell, cell_start, nx, nz, period, h, dp, a, sums,
         xa, xb, za, zb = cell_window(cell[i], nx, nz, period)
         for rx in range(xa, xb + 1):
             col, sh = column_wrap(rx, nx, period)
+            xs = x[i] - sh   # the receiver seen from this column's images
             j0, j1 = column_slice(cell_start, col, za, zb, nz)
             for j in range(j0, j1):
                 if sums[j, 0] >= SURFACE_C:
                     continue
-                dx = x[i] - x[j] - sh
+                dx = xs - x[j]
                 dz = z[i] - z[j]
                 if dx * dx + dz * dz < r2max:
                     surface = True
@@ -777,11 +799,12 @@ def fluid_fraction(px, pz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx, nz, p
     s = 0.0
     for rx in range(xa, xb + 1):
         col, sh = column_wrap(rx, nx, period)
+        xs = px - sh   # the receiver seen from this column's images
         j0, j1 = column_slice(cell_start, col, za, zb, nz)
         for j in range(j0, j1):
             if kind[j] != FLUID:
                 continue
-            dx = px - x[j] - sh
+            dx = xs - x[j]
             dz = pz - z[j]
             r2 = dx * dx + dz * dz
             if r2 < r2max:
@@ -820,11 +843,12 @@ def point_at(k, px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, nx,
     s = 0.0
     for rx in range(xa, xb + 1):
         col, sh = column_wrap(rx, nx, period)
+        xs = px[k] - sh   # the receiver seen from this column's images
         j0, j1 = column_slice(cell_start, col, za, zb, nz)
         for j in range(j0, j1):
             if kind[j] != FLUID:
                 continue
-            dx = px[k] - x[j] - sh
+            dx = xs - x[j]
             dz = pz[k] - z[j]
             r2 = dx * dx + dz * dz
             if r2 < r2max:

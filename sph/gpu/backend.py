@@ -41,13 +41,17 @@ def unsupported(cfg) -> list[str]:
 _FAMILIES = {}
 
 
-def _family(precision):
+def _family(precision, corrected=False, periodic=False):
     """The cuda family of a precision, compiled once a process (its kernels compile on
-    their first launch)."""
-    if precision not in _FAMILIES:
-        _FAMILIES[precision] = (K.build(precision) if precision == "float64"
-                                else K.build(precision, kernels=(K.k_rates,)))
-    return _FAMILIES[precision]
+    their first launch): every kernel for float64 without the correction, the pair pass
+    alone for the others (``corrected``: the pair pass that takes the correction and the
+    split; ``periodic``: windows that wrap)."""
+    key = (precision, corrected, periodic)
+    if key not in _FAMILIES:
+        every = precision == "float64" and not corrected
+        _FAMILIES[key] = K.build(precision, kernels=K.KERNELS if every else (K.k_rates,),
+                                 corrected=corrected, periodic=periodic)
+    return _FAMILIES[key]
 
 
 def _blocks(n):
@@ -127,8 +131,10 @@ class CudaSimulation(Simulation):
         device: after the build, or after a checkpoint's load."""
         if "cpu_loops" not in self.__dict__:
             self.cpu_loops = self.__dict__["loops"]
-        self.fam = _family("float64")
-        self.fam_pairs = _family(self.precision)
+        periodic = bool(self.period)
+        self.fam = _family("float64", False, periodic)
+        self.fam_pairs = _family(self.precision, self.__dict__.get("_corr") is not None,
+                                 periodic)
         self.loops = DeviceLoops(self.fam)
         self.to_device()
 
@@ -250,12 +256,7 @@ class CudaSimulation(Simulation):
 
     def wall_pressure(self):
         g, k, S = self.grid, self.k, self.d_S
-        if self.dt > 0:
-            pax = (self.paddle_u - self._paddle_prev[0]) / self.dt
-            paz = (self.paddle_w - self._paddle_prev[1]) / self.dt
-        else:
-            pax = paz = 0.0
-        self._paddle_prev = (self.paddle_u, self.paddle_w)
+        pax, paz = self.paddle_acceleration()
         self.fam.k_wall_pressure[_blocks(self.n), K.BLOCK](
             S[0], S[1], S[4], self.d_p, self.d_kind, self.d_cell, self.d_cell_start, g.nx,
             g.nz, g.period, k.h, self.alpha_d, k.rho0, k.c0, self.gx, self.gz, pax, paz, self.d_cs,

@@ -32,7 +32,23 @@ SCENES = (
      ["physics.wall_boundary=extrapolated", "physics.shifting=0.05", "physics.shepard_every=1",
       "physics.xsph_continuity=true"]),
     ("config/scenes/still_water.yaml", 0.04, ["physics.integrator=verlet"]),
+    # periodic in x, the correction and the split: the corrected pair pass, its pass, the wrap
+    ("config/scenes/standing_wave.yaml", 0.0345,
+     ["tank.length=0.69", "parts.standing_wave.wavelength=0.69", "tank.periodic=true",
+      "physics.gradient_correction=0.5", "physics.hydrostatic_split=true",
+      "probes.gauges=[]"]),
 )
+# a kernel's name in the table for its builds with the correction, with wrapping windows
+CORRECTED_SUFFIX = "+correction"
+PERIODIC_SUFFIX = "+periodic"
+
+
+def _name(kernel, corrected, periodic):
+    """A kernel's name in the table: the builds differ only in the pair pass (corrected)
+    and in the kernels with neighbour windows (periodic)."""
+    from .kernels import PAIR_KERNELS, WINDOW_KERNELS
+    return (kernel + (CORRECTED_SUFFIX if corrected and kernel in PAIR_KERNELS else "")
+            + (PERIODIC_SUFFIX if periodic and kernel in WINDOW_KERNELS else ""))
 # per SM, for sm_80 and sm_90 alike: registers, threads, blocks; registers are allocated to
 # a warp in units of 256
 SM = {"registers": 65536, "threads": 2048, "blocks": 32, "reg_unit": 256}
@@ -72,14 +88,15 @@ def _typeof(a):
 
 
 class _Recorder:
-    def __init__(self, fn, seen, log=None):
+    def __init__(self, fn, seen, log=None, corrected=False, periodic=False):
         self.fn = fn
         self.seen = seen
         self.log = log
+        self.name = _name(fn.__name__, corrected, periodic)
 
     def __getitem__(self, config):
         def launch(*args):
-            self.seen.setdefault(self.fn.__name__, set()).add(tuple(_typeof(a) for a in args))
+            self.seen.setdefault(self.name, set()).add(tuple(_typeof(a) for a in args))
             if self.log is not None:
                 self.log.append((self.fn.__name__, args))
         return launch
@@ -95,8 +112,14 @@ def _recording(seen, log=None, precisions=PRECISIONS):
     B.cuda = _fake_cuda()
     B._FAMILIES.clear()
     for prec in precisions:
-        B._FAMILIES[prec] = K.build(prec, kernel_jit=lambda fn: _Recorder(fn, seen, log),
-                                    kernels=K.KERNELS if prec == "float64" else (K.k_rates,))
+        for corrected in (False, True):
+            for periodic in (False, True):
+                every = prec == "float64" and not corrected
+                B._FAMILIES[(prec, corrected, periodic)] = K.build(
+                    prec, kernel_jit=lambda fn, c=corrected, w=periodic:
+                    _Recorder(fn, seen, log, c, w),
+                    kernels=K.KERNELS if every else (K.k_rates,), corrected=corrected,
+                    periodic=periodic)
     try:
         yield B.CudaSimulation
     finally:
@@ -199,16 +222,21 @@ def compile_table(seen=None, targets=TARGETS, root="."):
     seen = seen if seen is not None else signatures(root)
     exe = ptxas()
     rows = []
-    fams = {p: K.build(p, kernel_jit=lambda fn: fn) for p in PRECISIONS}
+    fams = {(p, c, w): K.build(p, kernel_jit=lambda fn: fn, corrected=c, periodic=w)
+            for p in PRECISIONS for c in (False, True) for w in (False, True)}
     with tempfile.TemporaryDirectory() as tmp:
         for name in sorted(seen):
+            corrected = CORRECTED_SUFFIX in name
+            periodic = PERIODIC_SUFFIX in name
+            kernel = name.split("+")[0]
             for prec in PRECISIONS:
-                if prec != "float64" and name not in K.PAIR_KERNELS:
+                if prec != "float64" and kernel not in K.PAIR_KERNELS:
                     continue
                 for cc in targets:
                     for sig in sorted(seen[name], key=str):
                         with _no_device(cc):
-                            ptx, _ = cuda.compile_ptx(getattr(fams[prec], name), sig, cc=cc)
+                            ptx, _ = cuda.compile_ptx(
+                                getattr(fams[(prec, corrected, periodic)], kernel), sig, cc=cc)
                         f = os.path.join(tmp, f"{name}.ptx")
                         with open(f, "w") as fh:
                             fh.write(ptx)

@@ -247,17 +247,27 @@ KERNELS = (k_fill, k_cells, k_scan, k_scatter, k_order_cells, k_gather_rows, k_g
            k_shift_apply, k_rates, k_correction, k_wrap, k_bounds, k_kdk, k_verlet, k_copy, k_reflect, k_sponge,
            k_gauges)
 PAIR_KERNELS = ("k_rates",)
+# the kernels whose neighbour windows wrap in a periodic domain
+WINDOW_KERNELS = ("k_wall_pressure", "k_shepard", "k_shift_sums", "k_shift_of", "k_rates",
+                  "k_correction", "k_gauges")
 
 
 def _device(fn):
     return cuda.jit(device=True)(fn)
 
 
-def build(precision: str = "float64", kernel_jit=None, kernels=KERNELS):
+def build(precision: str = "float64", kernel_jit=None, kernels=KERNELS, corrected=False,
+          periodic=False):
     """The cuda family: the one source as device functions, the kernels as kernels.
     ``kernel_jit``: how a kernel is compiled (default ``cuda.jit``; the compile check
-    passes its own, to get each kernel's PTX without a device)."""
+    passes its own, to get each kernel's PTX without a device). ``corrected``: the pair
+    pass with the gradient correction and the hydrostatic split (a scene with either on);
+    ``periodic``: windows that wrap (``tank.periodic``). Without, the plain pair terms and
+    the clipped windows alone, which keeps the kernels' registers."""
     kj = kernel_jit or cuda.jit
     funcs = [(fn, _device) for fn in physics_functions()]
     funcs += [(fn, kj) for fn in kernels]
-    return family(funcs, f"cuda_{precision}", precision)
+    tag = f"cuda_{precision}" + ("_corrected" if corrected else "") + \
+        ("_periodic" if periodic else "")
+    return family(funcs, tag, precision,
+                  extra={"CORRECTED": bool(corrected), "PERIODIC": bool(periodic)})

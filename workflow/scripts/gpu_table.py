@@ -117,7 +117,8 @@ def pair_counts(dp=0.01, h_over_dp=2.5, length=0.4, depth=0.2):
     mathc = types.SimpleNamespace(sqrt=lambda v: (C.n.__setitem__("sqrt", C.n["sqrt"] + 1),
                                                   Fl(math.sqrt(v)))[1], floor=math.floor)
     fam = family([(fn, lambda f: f) for fn in physics_functions()], "count", "float64",
-                 extra={"F": Fl, "math": mathc})
+                 extra={"F": Fl, "math": mathc, "CORRECTED": False,
+                        "PERIODIC": False})
     x, z = sim.S[0], sim.S[1]
     # interior fluid: full kernel support, no wall or surface within 2h
     pick = np.where((sim.kind == 0) & (x > 3 * k.h) & (x < length - 3 * k.h)

@@ -356,9 +356,10 @@ def block_performance(folder, criteria):
 # what it holds, its folder
 STUDIES_WHAT = "start-ups, long current runs, θ × D sweeps, absorption modes, hard cases"
 CFL_WHAT = "the current scenes at CFL 0.2"
-STANDING_WHAT = ("the decay on a linear standing wave at three spacings, of the scene's scheme "
-                 "and of the same scheme with the walls' pressure extrapolated from the fluid, "
-                 "and the budget one term at a time")
+STANDING_WHAT = ("the decay on a linear standing wave periodic in x, on a disordered start, of "
+                 "the scene's scheme, shifting, the gradient corrections and the hydrostatic "
+                 "split at two or three spacings, their ordered start, and the residue's depth "
+                 "and amplitude")
 # (the README's line says what each holds in fewer words than the validation page)
 OTHERS = [("resolution convergence", "", CONVERGENCE),
           ("studies", "sweeps, absorption, hard cases, long runs", STUDIES),
