@@ -7,11 +7,20 @@ scenes:
     analysis: still_water
     dp: 0.02
     t_end: 3.0
-  standing_wave:         # three periods: the standing-wave table's rule
+  standing_wave:         # three periods: the standing-wave table's rule, the instrument's form
     scene: config/scenes/standing_wave.yaml
     analysis: standing
     dp: 0.02
     t_end: 3.0
+    set: [tank.periodic=true, fluid.jitter=0.2]
+  standing_split_d06:    # a second scheme (the correction and the split) and a residue row
+    scene: config/scenes/standing_wave.yaml
+    analysis: standing
+    dp: 0.02
+    t_end: 3.0
+    scheme: hydrostatic split, correction
+    term: depth 0.6 m
+    set: [tank.periodic=true, fluid.jitter=0.2, physics.gradient_correction=0.5, physics.hydrostatic_split=true, fluid.depth=0.6, tank.height=0.8]
   dam_break:
     scene: config/scenes/dam_break.yaml
     analysis: dam_break

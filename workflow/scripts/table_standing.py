@@ -25,6 +25,8 @@ from sph.analysis.standing import envelope, standing_metrics  # noqa: E402
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821
 rows = []
 envs = {}
+cfgs = {}
+r_wavelength = {}
 SCENE_SCHEME = "the scene's"
 for run, scheme, term, sets, p, sj in zip(
         snakemake.params.runs, snakemake.params.schemes, snakemake.params.terms,  # noqa: F821
@@ -34,6 +36,8 @@ for run, scheme, term, sets, p, sj in zip(
     cfg = json.loads(ds.attrs["scene_config_json"])
     m = standing_metrics(ds)
     n_wl = cfg["tank"]["length"] / float(ds.attrs["standing_wave_wavelength"])
+    cfgs[run] = cfg
+    r_wavelength[run] = float(ds.attrs["standing_wave_wavelength"])
     rows.append({
         "run": run, "scheme": scheme, "term": term, "change": " ".join(sets) or "(the scene's scheme)",
         "dp_m": s["dp_m"], "h_over_dp": cfg["physics"]["h_over_dp"],
@@ -118,6 +122,35 @@ for scheme in order:
                          f"{', '.join(pct(e, 3) for e in ex)} % a period, observed order "
                          f"{p:.2f}.")
             lines.append("")
+# the hydrostatic residue's test: each scheme's decay against the depth at the fixed
+# wavelength and against the amplitude, with the ratio of the hydrostatic pressure at the
+# bed to the wave's dynamic pressure there, rho g d / (rho g a / cosh kd)
+for scheme in order:
+    mine = df[df.scheme == scheme]
+    name = "The scene's scheme" if scheme == SCENE_SCHEME else f"The scheme with {scheme}"
+    for key, label in (("depth", "depth"), ("amplitude", "amplitude")):
+        var = mine[mine.term.str.startswith(key)]
+        if var.empty:
+            continue
+        base = mine[(mine.term == "scheme") & mine.dp_m.isin(var.dp_m.unique())]
+        rows_ = pd.concat([base, var])
+        out = []
+        for _, r in rows_.iterrows():
+            cfg_r = cfgs[r.run]
+            d = cfg_r["fluid"]["depth"]
+            a = cfg_r["parts"]["standing_wave"]["amplitude"]
+            kw = 2 * math.pi / r_wavelength[r.run]
+            ratio = d * math.cosh(kw * d) / a
+            out.append((d if key == "depth" else a, r.decay_per_period,
+                        r.theory_decay_per_period, ratio))
+        out.sort()
+        unit = "d" if key == "depth" else "a"
+        lines.append(f"{name}, the residue against the {label} (dp = "
+                     f"{', '.join(f'{v:g}' for v in sorted(rows_.dp_m.unique()))} m): "
+                     + "; ".join(f"{unit} = {v:g} m: {pct(dec, 3)} % a period (theory "
+                                 f"{pct(th, 3)} %), hydrostatic over dynamic pressure at the "
+                                 f"bed {q:.0f}" for v, dec, th, q in out) + ".")
+        lines.append("")
 with open(snakemake.output.md, "w") as fh:  # noqa: F821
     fh.write("\n".join(lines))
 
@@ -125,7 +158,7 @@ fig, axs = plt.subplots(1, 2, figsize=(12, 4.5))
 ax = axs[0]
 own_rows = df[(df.term == "scheme") & (df.wavelengths == 1)].sort_values(
     "dp_m", ascending=False)
-markers = {k: m for k, m in zip(order, "osd^v")}
+markers = {k: m for k, m in zip(order, "osd^v<>ph*")}
 dp_colour = {d: c for d, c in zip(sorted(df.dp_m.unique(), reverse=True),
                                   ["C0", "C1", "C2", "C3", "C4"])}
 for _, r in own_rows.iterrows():
