@@ -229,6 +229,10 @@ def check_physics(cfg: dict):
             if cfg.get("parts", {}).get(part):
                 raise ConfigError(f"parts.{part} cannot run in a periodic tank "
                                   f"(tank.periodic: true has no side walls)")
+        for key in ("packing_tau", "packing_surface_tau"):
+            if float(cfg["physics"][key]) > 0:
+                raise ConfigError(f"physics.{key} cannot run in a periodic tank "
+                                  f"(tank.periodic: true)")
         if f["x0"] != 0.0 or x1 != t["length"]:
             raise ConfigError(f"tank.periodic: the fluid must fill the tank's length "
                               f"(fluid.x0 = 0, fluid.x1 = null), got [{f['x0']}, {x1}]")

@@ -31,10 +31,7 @@ from .core.integrator import kdk_step, reflect_at_walls, verlet_step
 from .core.kernel import alpha_d
 from .core.neighbours import CELLS_PER_SUPPORT, Grid, compute_cells, counting_sort, gather_int, gather_rows
 from .core.packing import concentration, interior_flags
-from .core.shifting import apply_shift, shift_sums
-from .core.cpu import F64
-from .core.walls import extrapolate_wall_pressure
-from .core.rates import column_chunks, equation_of_state, family_for, shepard_filter, step_bounds
+from .core.rates import column_chunks, equation_of_state, family_for, step_bounds
 from .parts import build_parts
 from .scene import Particles, build_fluid, build_tank, constants, domain_box
 
@@ -93,8 +90,8 @@ class Simulation:
             setattr(self, name, np.zeros(n))
         self.alpha_d = alpha_d(k.h)
         # the backend's compiled loops, which the parts call too (sph/core/cpu.py; the cuda
-        # backend's take device arrays: sph/gpu/)
-        self.loops = F64
+        # backend's take device arrays: sph/gpu/); with windows that wrap for a periodic tank
+        self.loops = family_for("float64", False, bool(self.period))
         ph = cfg["physics"]
         self.gx, self.gz = 0.0, -ph["g"]
         self.shepard_every = ph["shepard_every"]
@@ -200,7 +197,7 @@ class Simulation:
 
     def __setstate__(self, d):
         self.__dict__.update(d)
-        self.loops = F64
+        self.loops = family_for("float64", False, bool(d.get("period", 0.0)))
 
     backend = "cpu"
 
@@ -248,15 +245,16 @@ class Simulation:
     def wall_pressure(self):
         g, k, S = self.grid, self.k, self.S
         pax, paz = self.paddle_acceleration()
-        extrapolate_wall_pressure(S[0], S[1], S[4], self.p, self.kind, self.cell, g.cell_start,
+        self.loops.extrapolate_wall_pressure(S[0], S[1], S[4], self.p, self.kind, self.cell, g.cell_start,
                                   g.nx, g.nz, g.period, k.h, self.alpha_d, k.rho0, k.c0, self.gx, self.gz,
                                   pax, paz, self.cs, self.pr, self.irho, self.hq)
 
     def rates(self):
         g, k, S = self.grid, self.k, self.S
         xsu, xsw = (self.xs[0], self.xs[1]) if self.xsph_continuity else (None, None)
-        fam = family_for(getattr(self, "precision", "float64"))
         corr = getattr(self, "_corr", None)
+        fam = family_for(getattr(self, "precision", "float64"), corr is not None,
+                         bool(getattr(self, "period", 0.0)))
         gc, rho_g = (self.gc, self.rho_g) if corr is not None else (0, 0.0)
         if corr is None:
             corr = _NO_CORRECTION
@@ -311,7 +309,7 @@ class Simulation:
         """The correction pass (core/physics.py, correction_at): each fluid particle's
         blended gradient correction and hydrostatic split, for the pair pass."""
         S, g, k = self.S, self.grid, self.k
-        F64.correction(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz, g.period,
+        self.loops.correction(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz, g.period,
                    k.h, k.mass, self.alpha_d, self.gc_theta, self.gc == 2, self.gc_taper,
                    self.rho_g, self.z_still, self._corr)
 
@@ -319,7 +317,7 @@ class Simulation:
         """The Shepard density filter of the fluid (and the kdk half-step density shifted by
         the same amount)."""
         S, g, k = self.S, self.grid, self.k
-        shepard_filter(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz, g.period,
+        self.loops.shepard_filter(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz, g.period,
                        k.h, self.alpha_d, self.rho_f)
         if self.integrator == "kdk":
             S[7] += self.rho_f - S[4]  # shift the half-step density by the same amount
@@ -341,7 +339,7 @@ class Simulation:
             self.xs[0][:] = self.xu  # the XSPH velocity of this drift, for the next rates
             self.xs[1][:] = self.xw
         if self.period:
-            F64.wrap_periodic(S[0], self.grid.x0, self.period)
+            self.loops.wrap_periodic(S[0], self.grid.x0, self.period)
         if self.reflect:
             self.n_reflected += reflect_at_walls(S[0], S[1], S[2], S[3], S[5], S[6], self.kind,
                                                  *self.reflect_box, self.bed_holes)
@@ -349,9 +347,9 @@ class Simulation:
     def shift(self):
         """Particle shifting (core/shifting.py), on the sorted state before the EOS."""
         S, g, k = self.S, self.grid, self.k
-        shift_sums(S[0], S[1], S[2], S[3], S[4], self.kind, self.cell, g.cell_start, g.nx,
+        self.loops.shift_sums(S[0], S[1], S[2], S[3], S[4], self.kind, self.cell, g.cell_start, g.nx,
                    g.nz, g.period, k.h, k.mass, self.alpha_d, self._shift_sums)
-        apply_shift(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], self.kind, self.cell,
+        self.loops.apply_shift(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], self.kind, self.cell,
                     g.cell_start, g.nx, g.nz, g.period, k.h, k.dp, self.shifting, self._shift_sums,
                     self._shift)
 
@@ -478,12 +476,12 @@ class Recorder:
             self._grow()
         self.series["time"][i] = sim.t
         if len(self.gx):
-            pr.sample_gauges(self.gx, self.ztop, -0.5 * k.dp, self.dz, S[0], S[1], S[4],
+            sim.loops.sample_gauges(self.gx, self.ztop, -0.5 * k.dp, self.dz, S[0], S[1], S[4],
                              sim.kind, g.cell_start, g.x0, g.z0, 1.0 / g.s, g.nx, g.nz, g.period, k.h,
                              k.mass, sim.alpha_d, self._eta)
             self.series["eta"][i] = self._eta - k.depth
         if len(self.px):
-            pr.sample_points(self.px, self.pz, S[0], S[1], S[2], S[3], sim.p, S[4], sim.kind,
+            sim.loops.sample_points(self.px, self.pz, S[0], S[1], S[2], S[3], sim.p, S[4], sim.kind,
                              g.cell_start, g.x0, g.z0, 1.0 / g.s, g.nx, g.nz, g.period, k.h, k.mass,
                              sim.alpha_d, self._u, self._w, self._p)
             self.series["u"][i] = self._u

@@ -12,7 +12,8 @@ import pytest
 from sph._numba import set_threads
 from sph.config import load_scene
 from sph.core import kinds
-from sph.core.rates import column_chunks, compute_rates, compute_rates_sym
+from sph.core.cpu import family_for
+from sph.core.rates import column_chunks
 from sph.solver import Simulation
 
 NAMES = ("ax", "az", "drho", "xu", "xw", "mu_max")
@@ -37,11 +38,13 @@ def _rates(sim, symmetric, delta=0.1):
     gc, rho_g = (sim.gc, sim.rho_g) if sim._corr is not None else (0, 0.0)
     tail = (k.h, k.mass, k.alpha, sim.alpha_wall, k.eps, sim.alpha_d, delta, k.c0, xsu, xsw,
             corr, gc, rho_g, *out)
+    # the build the scene takes (sph/core/cpu.py, family_for)
+    fam = family_for("float64", sim._corr is not None, bool(sim.period))
     if symmetric:
-        compute_rates_sym(*head, g.cell_start, g.nx, g.nz, g.period, *tail, column_chunks(g.nx),
+        fam.compute_rates_sym(*head, g.cell_start, g.nx, g.nz, g.period, *tail, column_chunks(g.nx),
                           np.zeros((sim.n, 6)))
     else:
-        compute_rates(*head, sim.cell, g.cell_start, g.nx, g.nz, g.period, *tail)
+        fam.compute_rates(*head, sim.cell, g.cell_start, g.nx, g.nz, g.period, *tail)
     return dict(zip(NAMES, out))
 
 

@@ -47,7 +47,8 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
     awf = F(alpha_wall)  # noqa: F821
     dd = 2.0 * delta * h * c0
     xsph = eps != 0.0   # with eps = 0 the XSPH sums are zero: skip them
-    plain = gc == 0 and rho_g == 0.0   # corr is read only when not plain
+    # corr is read only when not plain; a build without CORRECTED compiles the plain terms
+    plain = not CORRECTED or (gc == 0 and rho_g == 0.0)  # noqa: F821
     for i in prange(n):
         for m in range(6):
             acc[i, m] = 0.0
@@ -120,37 +121,57 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
                                 du = F(ui - u[j])  # noqa: F821
                                 dw = F(wvi - w[j])  # noqa: F821
                                 vr = du * dx + dw * dz
-                                if xsu is not None:
-                                    cu = F(uci - u[j] - xsu[j])  # noqa: F821
-                                    cw = F(wci - w[j] - xsw[j])  # noqa: F821
-                                else:
-                                    cu = du
-                                    cw = dw
-                                mu = viscous_mu(vr, r2, hf, eta2)  # noqa: F821
-                                both = mi and mj
-                                vis = F(0.0)  # noqa: F821
-                                if vr < F(0.0) and (fi or fj):  # noqa: F821
-                                    a_ij = af if both else awf
-                                    vis = viscous_pi(a_ij, ci, F(cs[j]), rhoif,  # noqa: F821
-                                                     F(rho[j]), mu)  # noqa: F821
                                 if plain:
-                                    cont = (cu * dx + cw * dz) * f
-                                    contj = cont
-                                    pij = pri + F(pr[j]) - vis  # noqa: F821
+                                    if xsu is not None:
+                                        cont = (F(uci - u[j] - xsu[j]) * dx  # noqa: F821
+                                                + F(wci - w[j] - xsw[j]) * dz) * f  # noqa: F821
+                                    else:
+                                        cont = vr * f
+                                    if ti:
+                                        sdr += cont
+                                    if tj:
+                                        acc[j, 2] += cont
+                                    if not (fi or fj):
+                                        continue    # a wall-buffer pair: continuity only
+                                    mu = viscous_mu(vr, r2, hf, eta2)  # noqa: F821
+                                    pij = pri + F(pr[j])  # noqa: F821
+                                    both = mi and mj
+                                    if vr < F(0.0):  # noqa: F821
+                                        a_ij = af if both else awf
+                                        pij -= viscous_pi(a_ij, ci, F(cs[j]), rhoif,  # noqa: F821
+                                                          F(rho[j]), mu)  # noqa: F821
                                     fx = pij * f * dx
                                     fz = pij * f * dz
                                     fxj = fx
                                     fzj = fz
                                 else:
+                                    if xsu is not None:
+                                        cu = F(uci - u[j] - xsu[j])  # noqa: F821
+                                        cw = F(wci - w[j] - xsw[j])  # noqa: F821
+                                    else:
+                                        cu = du
+                                        cw = dw
+                                    if not (fi or fj):   # a wall-buffer pair: continuity only
+                                        cont = (cu * dx + cw * dz) * f
+                                        if ti:
+                                            sdr += cont
+                                        if tj:
+                                            acc[j, 2] += cont
+                                        continue
+                                    mu = viscous_mu(vr, r2, hf, eta2)  # noqa: F821
+                                    both = mi and mj
+                                    vis = F(0.0)  # noqa: F821
+                                    if vr < F(0.0):  # noqa: F821
+                                        a_ij = af if both else awf
+                                        vis = viscous_pi(a_ij, ci, F(cs[j]), rhoif,  # noqa: F821
+                                                         F(rho[j]), mu)  # noqa: F821
                                     cont, contj, fx, fz, fxj, fzj = corrected_terms(  # noqa: F821
                                         i, j, pri, F(pr[j]), vis, cu, cw, f * dx, f * dz,  # noqa: F821
                                         corr, gc, fj)
-                                if ti:
-                                    sdr += cont
-                                if tj:
-                                    acc[j, 2] += contj
-                                if not (fi or fj):
-                                    continue    # a wall-buffer pair: continuity only
+                                    if ti:
+                                        sdr += cont
+                                    if tj:
+                                        acc[j, 2] += contj
                                 amu = -mu if mu < F(0.0) else mu  # noqa: F821
                                 if fi:
                                     sax -= fx
@@ -188,7 +209,7 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
     for i in prange(n):
         ax[i] = mass * acc[i, 0]
         az[i] = mass * acc[i, 1]
-        if rho_g > 0.0 and kind[i] == FLUID:  # noqa: F821
+        if CORRECTED and rho_g > 0.0 and kind[i] == FLUID:  # noqa: F821
             az[i] += corr[i, 3] * rho_g * irho[i]   # the split's exact part, -grad p_h / rho_i
         drho[i] = mass * acc[i, 2]
         xu[i] = em * acc[i, 3]
@@ -309,20 +330,30 @@ def _body(fn):
 _BODIES = ("rates_at", "fluid_rates_at", "wall_rates_at")
 
 
-def _build(precision: str, loops):
+def _build(precision: str, loops, corrected=False, periodic=False):
     funcs = [(fn, _body if fn.__name__ in _BODIES else _inline) for fn in physics_functions()]
     funcs += [(fn, njit if fn.__name__ in _SERIAL else njit_parallel) for fn in loops]
-    return family(funcs, f"cpu_{precision}", precision)
+    tag = f"cpu_{precision}" + ("_corrected" if corrected else "") + \
+        ("_periodic" if periodic else "")
+    return family(funcs, tag, precision,
+                  extra={"CORRECTED": bool(corrected), "PERIODIC": bool(periodic)})
 
 
+# the default build: the plain pair terms and clipped windows (a scene with the correction
+# or the split, or periodic in x, takes a build of its own: family_for)
 F64 = _build("float64", _LOOPS)
-_FAMILIES = {"float64": F64}
+_FAMILIES = {("float64", False, False): F64}
 
 
-def family_for(precision: str):
-    """The CPU family of ``physics.precision``: float64, or mixed (its pair pass in
-    float32; the other loops are float64's)."""
-    if precision not in _FAMILIES:
-        _FAMILIES[precision] = _build(precision, [fn for fn in _LOOPS
-                                                  if fn.__name__ in _PAIR_PASS])
-    return _FAMILIES[precision]
+def family_for(precision: str = "float64", corrected: bool = False, periodic: bool = False):
+    """The CPU family of ``physics.precision``, with the pair pass that takes the gradient
+    correction and the hydrostatic split (``corrected``) and windows that wrap
+    (``periodic``): every loop for float64, the pair pass alone for mixed (its other loops
+    are float64's). The builds without them compile neither: the runtime branches alone
+    made the default pair pass about 1.4 times slower."""
+    key = (precision, bool(corrected), bool(periodic))
+    if key not in _FAMILIES:
+        loops = _LOOPS if precision == "float64" else [fn for fn in _LOOPS
+                                                       if fn.__name__ in _PAIR_PASS]
+        _FAMILIES[key] = _build(precision, loops, corrected, periodic)
+    return _FAMILIES[key]

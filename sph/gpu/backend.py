@@ -210,9 +210,10 @@ class CudaSimulation(Simulation):
         return d
 
     def __setstate__(self, d):
-        from ..core.cpu import F64
+        from ..core.cpu import family_for
         self.__dict__.update(d)
-        self.__dict__["loops"] = F64   # host state; adopt() moves it to the device
+        # host state; adopt() moves it to the device
+        self.__dict__["loops"] = family_for("float64", False, bool(d.get("period", 0.0)))
 
     def for_probes(self):
         self.n_reflected = int(self.d_reflected.copy_to_host()[0])

@@ -358,8 +358,7 @@ STUDIES_WHAT = "start-ups, long current runs, θ × D sweeps, absorption modes, 
 CFL_WHAT = "the current scenes at CFL 0.2"
 STANDING_WHAT = ("the decay on a linear standing wave periodic in x, on a disordered start, of "
                  "the scene's scheme, shifting, the gradient corrections and the hydrostatic "
-                 "split at two or three spacings, their ordered start, and the residue's depth "
-                 "and amplitude")
+                 "split, their ordered start, and the hydrostatic residue against the depth")
 # (the README's line says what each holds in fewer words than the validation page)
 OTHERS = [("resolution convergence", "", CONVERGENCE),
           ("studies", "sweeps, absorption, hard cases, long runs", STUDIES),
