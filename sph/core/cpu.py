@@ -349,8 +349,8 @@ def family_for(precision: str = "float64", corrected: bool = False, periodic: bo
     """The CPU family of ``physics.precision``, with the pair pass that takes the gradient
     correction and the hydrostatic split (``corrected``) and windows that wrap
     (``periodic``): every loop for float64, the pair pass alone for mixed (its other loops
-    are float64's). The builds without them compile neither: the runtime branches alone
-    made the default pair pass about 1.4 times slower."""
+    are float64's). The builds without them compile neither, so the default pair pass is
+    the plain one (its speed is the engine's before them: docs/notes/pair-pass-performance.md)."""
     key = (precision, bool(corrected), bool(periodic))
     if key not in _FAMILIES:
         loops = _LOOPS if precision == "float64" else [fn for fn in _LOOPS
