@@ -1,6 +1,6 @@
 # The full reproduction on 2 cores: `snakemake --cores 2` (docs/workflow.md: stages, cost).
-# Its scenes are those of validation.yaml, convergence.yaml, studies.yaml and cfl.yaml, each
-# published on its own (tests/test_publications.py keeps this file their union).
+# Its scenes are those of validation.yaml, convergence.yaml, studies.yaml, cfl.yaml,
+# standing.yaml and front.yaml, each published on its own (tests/test_publications.py keeps this file their union).
 # Run labels are [A-Za-z0-9_]+; each names a scene file, the analysis it gets, and overrides.
 results: results
 threads: 2
@@ -226,6 +226,30 @@ scenes:
   standing_shift_d10_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'shifting', term: depth 1.0 m, set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, fluid.depth=1.0, tank.height=1.2]}
   standing_split_d06_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'hydrostatic split, shifting', term: depth 0.6 m, set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, physics.hydrostatic_split=true, fluid.depth=0.6, tank.height=1.2]}
   standing_split_d10_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'hydrostatic split, shifting', term: depth 1.0 m, set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, physics.hydrostatic_split=true, fluid.depth=1.0, tank.height=1.2]}
+  standing_shift: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: 'shifting', set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05]}
+  standing_gc: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: 'correction θ = 0.5, shifting', set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, physics.gradient_correction=0.5]}
+  standing_gc_ordered: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: 'correction θ = 0.5, shifting', term: ordered start, set: [tank.periodic=true, physics.shifting=0.05, physics.gradient_correction=0.5]}
+  standing_dp0005: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.005, set: [tank.periodic=true, fluid.jitter=0.2]}
+  standing_shift_dp0005: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.005, scheme: 'shifting', set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05]}
+  standing_shift_a05_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'shifting', term: amplitude 0.585 cm, set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, parts.standing_wave.amplitude=0.00585]}
+  standing_shift_a20_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'shifting', term: amplitude 2.34 cm, set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, parts.standing_wave.amplitude=0.0234]}
+  # the scheme front (config/front.yaml): the schemes and h/dp beside the scene's own runs
+  wave_alone_h25: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01}
+  wave_alone_shift: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.shifting=0.05]}
+  wave_alone_gc_shift: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.shifting=0.05, physics.gradient_correction=0.5]}
+  wave_alone_h20: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.h_over_dp=2.0]}
+  wave_alone_h17: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.h_over_dp=1.7]}
+  wave_alone_dp0075_h20: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.0075, set: [physics.h_over_dp=2.0]}
+  # the three wave scenes at dp = 0.02 m: the scene's scheme, shifting, the correction with shifting
+  wave_alone_front_dp002: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.02}
+  wave_alone_shift_dp002: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.02, set: [physics.shifting=0.05]}
+  wave_alone_gc_shift_dp002: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.02, set: [physics.shifting=0.05, physics.gradient_correction=0.5]}
+  wave_following_current_front_dp002: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.02}
+  wave_following_current_shift_dp002: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.02, set: [physics.shifting=0.05]}
+  wave_following_current_gc_shift_dp002: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.02, set: [physics.shifting=0.05, physics.gradient_correction=0.5]}
+  wave_opposing_current_front_dp002: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.02}
+  wave_opposing_current_shift_dp002: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.02, set: [physics.shifting=0.05]}
+  wave_opposing_current_gc_shift_dp002: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.02, set: [physics.shifting=0.05, physics.gradient_correction=0.5]}
 convergence:
   wave_alone: [wave_alone_dp002, wave_alone_dp015, wave_alone, wave_alone_dp0075]
   wave_following_current: [wave_following_current_dp002, wave_following_current_dp015, wave_following_current, wave_following_current_dp0075]

@@ -155,3 +155,26 @@ def test_still_decay_by_dp_takes_waves_alone_first_and_skips_currents_and_gaps()
             {"run": "wave_following_current_dp015", "dp_m": 0.015, "U_m_s": 0.08,
              "decay_per_wavelength": 0.017}]
     assert still_decay_by_dp(rows) == {0.01: 0.0116, 0.02: 0.0155}
+
+
+def test_the_worst_gauge_from_half_a_wavelength_to_3L_against_the_target():
+    """Waves alone: the largest |H / H_target - 1| over the gauges from 0.5 L to 3L, each by
+    its incident height; a gauge before 0.5 L or past 3L does not count."""
+    t = np.arange(0.0, 20.0, 0.025)
+    k0 = theory.wavenumber(W_, D, 0.0)
+    L0 = 2 * math.pi / k0
+    xs = np.r_[0.2, np.round(np.arange(0.5, 3.01, 0.25), 2) * L0, 3.0 * L0 + 0.14, 3.0 * L0 + 0.7]
+    H = np.full(xs.size, 0.0234) * (1 - 0.01) ** (xs / L0)   # 1 % a wavelength
+    H[0] *= 1.10                       # before 0.5 L: not counted
+    H[-1] *= 0.90                      # past 3L (and out of the 3L gauge's three): not counted
+    eta = np.stack([0.5 * h * np.cos(k0 * x - W_ * t) for h, x in zip(H, xs)], axis=1)
+    ids = [f"g_{i}" for i in range(xs.size)]
+    ids[-3] = "g_3L"
+    ds = xr.Dataset({"eta": (("time", "gauge"), eta),
+                     "paddle_x": (("time",), 0.01 * np.sin(W_ * t))},
+                    coords={"time": t, "gauge": ids, "gauge_x": ("gauge", xs)},
+                    attrs={"dp_m": DP, "paddle_H": 0.0234, "scene_config_json": "{}"})
+    r = along_tank(ds, T, D, 0.0, H_target=0.0234)
+    want = 1 - (1 - 0.01) ** (xs[-3] / L0)     # the farthest counted gauge, the 3L one
+    assert r["H_gauge_max_rel_error_05L_3L"] == pytest.approx(want, abs=1.5e-3)
+    assert r["H_gauge_max_rel_error_05L_3L"] < 0.05   # the 10 % gauges are left out

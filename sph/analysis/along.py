@@ -228,6 +228,12 @@ def along_tank(ds, T, d, U=0.0, H_target=None, g=9.81):
     out["stations"] = st
     if H_target is not None:
         out["H_target_m"] = float(H_target)
+        # waves alone: the worst gauge from 0.5 L to 3L against the target (its incident
+        # height where it has one); on a current the target holds only past the opening
+        sel = (xs >= 0.5 * L0 - 0.02) & (xs <= 3.0 * L0 + 0.02)   # the gauges' own x
+        out["H_gauge_max_rel_error_05L_3L"] = (
+            float(np.max(np.abs(Huse[sel] / H_target - 1.0)))
+            if sel.any() and not has_current else math.nan)
     return out
 
 

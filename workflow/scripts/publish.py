@@ -39,10 +39,12 @@ CONVERGENCE = ROOT / "docs" / "validation" / "convergence"
 STUDIES = ROOT / "docs" / "validation" / "studies"
 CFL = ROOT / "docs" / "validation" / "cfl"
 STANDING = ROOT / "docs" / "validation" / "standing"
+FRONT = ROOT / "docs" / "validation" / "front"
 # the configs whose union is config/config.yaml, each rerun in one sitting and published on
 # its own (tests/test_publications.py keeps the union equal to the full config)
 PUBLICATIONS = [("validation.yaml", TIER), ("convergence.yaml", CONVERGENCE),
-                ("studies.yaml", STUDIES), ("cfl.yaml", CFL), ("standing.yaml", STANDING)]
+                ("studies.yaml", STUDIES), ("cfl.yaml", CFL), ("standing.yaml", STANDING),
+                ("front.yaml", FRONT)]
 CRITERIA = ROOT / "config" / "criteria.yaml"
 VALIDATION_PAGE = ROOT / "docs" / "validation" / "README.md"
 README = ROOT / "README.md"
@@ -359,10 +361,14 @@ CFL_WHAT = "the current scenes at CFL 0.2"
 STANDING_WHAT = ("the decay on a linear standing wave periodic in x, on a disordered start, of "
                  "the scene's scheme, shifting, the gradient corrections and the hydrostatic "
                  "split, their ordered start, and the hydrostatic residue against the depth")
+FRONT_WHAT = ("waves alone at dp = 0.01 m with shifting, with the partial gradient correction "
+              "and shifting, and at h = 1.7, 2.0 and 2.5 dp, and at dp = 0.0075 m with "
+              "h = 2.0 dp, beside the scene's own run on the same machine")
 # (the README's line says what each holds in fewer words than the validation page)
 OTHERS = [("resolution convergence", "", CONVERGENCE),
           ("studies", "sweeps, absorption, hard cases, long runs", STUDIES),
-          ("CFL 0.2 runs", "", CFL), ("standing wave", "", STANDING)]
+          ("CFL 0.2 runs", "", CFL), ("standing wave", "", STANDING),
+          ("scheme front", "", FRONT)]
 
 
 def _duration(seconds: float) -> str:
@@ -583,7 +589,8 @@ def _section(title, what, f, tier, runs=True):
 
 
 def render_validation_page(folder=TIER, full=FULL, criteria=None, conv=CONVERGENCE,
-                           studies=STUDIES, cfl=CFL, standing=STANDING) -> str:
+                           studies=STUDIES, cfl=CFL, standing=STANDING,
+                           front=FRONT) -> str:
     criteria = criteria or yaml.safe_load(CRITERIA.read_text())
     man = _manifest(folder)
     out = ["# Validation results", "",
@@ -624,6 +631,7 @@ def render_validation_page(folder=TIER, full=FULL, criteria=None, conv=CONVERGEN
     table = standing / "tables" / "standing_wave.md"
     if table.is_file():
         out += [table.read_text().strip(), ""]
+    out += _section("The scheme front", FRONT_WHAT, front, man)
     out += _section("The studies", STUDIES_WHAT, studies, man)
     out += _section("The time-step runs", CFL_WHAT, cfl, man)
     step = block_time_step(folder, cfl)
@@ -643,9 +651,9 @@ def render_validation_page(folder=TIER, full=FULL, criteria=None, conv=CONVERGEN
                 "wall seconds per simulated second times the run's threads (the convergence "
                 "runs used one thread, the tier two, whose speed-up is under 2, so the tier's "
                 f"cost is an upper bound). CPUs: {cpus}.", "", block_speed_error(se), ""]
-    if _complete(man, [conv, studies, cfl, standing]):
-        out += ["The tier, the convergence study, the studies, the time-step runs and the "
-                "standing wave together "
+    if _complete(man, [conv, studies, cfl, standing, front]):
+        out += ["The tier, the convergence study, the studies, the time-step runs, the "
+                "standing wave and the scheme front together "
                 "are the full reproduction, `config/config.yaml`, at engine "
                 f"`{man['engine']}`.", ""]
     else:
@@ -659,7 +667,7 @@ WAVE_SCENES = ("wave_alone", "wave_following_current", "wave_opposing_current")
 SPEED_FIGURE = ROOT / "docs" / "validation" / "speed_vs_error.png"
 
 
-def speed_error_runs(folders=(TIER, CONVERGENCE, CFL)) -> pd.DataFrame:
+def speed_error_runs(folders=(TIER, CONVERGENCE, CFL, FRONT)) -> pd.DataFrame:
     """Every published wave run of the tier, the convergence study and the time-step runs
     (the studies change the geometry, not the scheme or the spacing): its scene,
     publication, spacing, scheme (the overrides its config makes; "the scene's" when none),
@@ -678,14 +686,24 @@ def speed_error_runs(folders=(TIER, CONVERGENCE, CFL)) -> pd.DataFrame:
         cpu = man.get("machine", {}).get("cpu") or "CPU not recorded"
         for _, r in se[se.kind == "wave"].iterrows():
             run = man["runs"].get(r.run, {})
-            sets = scenes.get(r.run, {}).get("set", [])
+            entry = scenes.get(r.run, {})
+            sets = entry.get("set", [])
+            # h/dp is an axis of its own (the point's label), not a scheme (its marker)
+            h = [kv.split("=", 1)[1] for kv in sets if kv.startswith("physics.h_over_dp=")]
+            sets = [kv for kv in sets if not kv.startswith("physics.h_over_dp=")]
+            if h:
+                h_over_dp = float(h[-1])
+            else:
+                sf = ROOT / entry.get("scene", f"config/scenes/{r.scene}.yaml")
+                h_over_dp = float(((yaml.safe_load(sf.read_text()) or {}).get("physics") or {})
+                                  .get("h_over_dp", 2.0)) if sf.is_file() else math.nan
             threads = int(run.get("threads") or 1)
             rows.append({"scene": r.scene, "run": r.run, "publication": folder.name,
-                         "cpu": cpu, "dp_m": r.dp_m,
+                         "cpu": cpu, "dp_m": r.dp_m, "h_over_dp": h_over_dp,
                          "scheme": " ".join(sets) if sets else "the scene's",
                          "threads": threads,
                          "cost": r.wall_s_per_simulated_s * threads, "error": r.error,
-                         "default": folder == TIER and not sets})
+                         "default": folder == TIER and not sets and not h})
     return pd.DataFrame(rows)
 
 
@@ -713,7 +731,7 @@ def figure_speed_error(df, out=SPEED_FIGURE):
             ax.scatter(dd.cost, 100 * dd.error, marker="*", s=260, facecolor="none",
                        edgecolor="crimson", lw=1.3, zorder=4, label="the scene's default (tier)")
             for _, r in d.iterrows():
-                ax.annotate(f"{r.dp_m:g}", (r.cost, 100 * r.error), fontsize=7,
+                ax.annotate(f"{r.dp_m:g}, {r.h_over_dp:g}", (r.cost, 100 * r.error), fontsize=7,
                             xytext=(4, 3), textcoords="offset points")
         ax.set_xscale("log")
         ax.set_yscale("log")
@@ -739,7 +757,8 @@ def figure_speed_error(df, out=SPEED_FIGURE):
     cb.set_ticklabels([f"{v:g}" for v in sorted(df.dp_m.unique())])
     cb.minorticks_off()
     fig.suptitle("Speed against error: every published wave run of this code (labels: dp in "
-                 "m); CPUs and engines per publication on the validation page", fontsize=10)
+                 "m, h/dp; marker: scheme); CPUs and engines per publication on the validation "
+                 "page", fontsize=10)
     fig.savefig(out, dpi=110, bbox_inches="tight")
     plt.close(fig)
     return out
@@ -757,12 +776,13 @@ def block_speed_error(df) -> str:
     rows = []
     order = df.sort_values(["scene", "dp_m", "cost"], ascending=[True, False, True])
     for i, r in order.iterrows():
-        rows.append([r.scene, f"`{r.run}`", r.publication, f"{r.dp_m:g}", r.scheme,
+        rows.append([r.scene, f"`{r.run}`", r.publication, f"{r.dp_m:g}", f"{r.h_over_dp:g}",
+                     r.scheme,
                      f"{r.cost:.0f}", f"{100 * r.error:.2f}",
                      ("default" if r["default"] else "") + (" front" if i in on else "")])
-    return md_table(["scene", "run", "publication", "dp [m]", "scheme",
+    return md_table(["scene", "run", "publication", "dp [m]", "h/dp", "scheme",
                      "wall s x threads / simulated s", "error of H at 3L [%]", ""], rows,
-                    ["---", "---", "---", "---:", "---", "---:", "---:", "---"])
+                    ["---", "---", "---", "---:", "---:", "---", "---:", "---:", "---"])
 
 
 def main(argv=None):

@@ -22,7 +22,8 @@ if "still_to_opening_L" in df:
         df["growth_onto_current"], df["decay_still_same_dp"], df["still_to_opening_L"])
 df = df.reindex(columns=[
     "run", "U_m_s", "dp_m", "H_over_dp", "H_gauge_m", "H_rel_error", "L_phases_m", "L_fenton_m",
-    "L_rel_error", "Kr", "decay_per_wavelength", "u_crest_nrmse", "u_trough_nrmse",
+    "L_rel_error", "Kr", "decay_per_wavelength", "H_gauge_max_rel_error_05L_3L",
+    "u_crest_nrmse", "u_trough_nrmse",
     "u_mean_nrmse", "mean_level_m", "window_s",
     "H_still_rel_error", "stroke_rel_to_law", "growth_onto_current",
     "still_to_opening_L", "growth_less_still_decay", "growth_theory",
