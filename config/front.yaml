@@ -10,7 +10,6 @@ scenes:
   wave_alone_gc_shift: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.shifting=0.05, physics.gradient_correction=0.5]}
   wave_alone_h20: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.h_over_dp=2.0]}
   wave_alone_h17: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.h_over_dp=1.7]}
-  wave_alone_dp0075_h20: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.0075, set: [physics.h_over_dp=2.0]}
   # the three wave scenes at dp = 0.02 m: the scene's scheme, shifting, the correction with shifting
   wave_alone_front_dp002: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.02}
   wave_alone_shift_dp002: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.02, set: [physics.shifting=0.05]}

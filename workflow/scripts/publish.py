@@ -362,8 +362,9 @@ STANDING_WHAT = ("the decay on a linear standing wave periodic in x, on a disord
                  "the scene's scheme, shifting, the gradient corrections and the hydrostatic "
                  "split, their ordered start, and the hydrostatic residue against the depth")
 FRONT_WHAT = ("waves alone at dp = 0.01 m with shifting, with the partial gradient correction "
-              "and shifting, and at h = 1.7, 2.0 and 2.5 dp, and at dp = 0.0075 m with "
-              "h = 2.0 dp, beside the scene's own run on the same machine")
+              "and shifting, and at h = 1.7, 2.0 and 2.5 dp, and the three wave scenes at "
+              "dp = 0.02 m with the scene's scheme, shifting and the correction with shifting, "
+              "one run at a time on one machine")
 # (the README's line says what each holds in fewer words than the validation page)
 OTHERS = [("resolution convergence", "", CONVERGENCE),
           ("studies", "sweeps, absorption, hard cases, long runs", STUDIES),
