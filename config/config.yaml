@@ -230,7 +230,6 @@ scenes:
   standing_gc: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: 'correction θ = 0.5, shifting', set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, physics.gradient_correction=0.5]}
   standing_gc_ordered: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: 'correction θ = 0.5, shifting', term: ordered start, set: [tank.periodic=true, physics.shifting=0.05, physics.gradient_correction=0.5]}
   standing_dp0005: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.005, set: [tank.periodic=true, fluid.jitter=0.2]}
-  standing_shift_dp0005: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.005, scheme: 'shifting', set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05]}
   standing_shift_a05_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'shifting', term: amplitude 0.585 cm, set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, parts.standing_wave.amplitude=0.00585]}
   standing_shift_a20_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'shifting', term: amplitude 2.34 cm, set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, parts.standing_wave.amplitude=0.0234]}
   # the scheme front (config/front.yaml): the schemes and h/dp beside the scene's own runs
