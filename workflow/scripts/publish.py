@@ -359,8 +359,10 @@ def block_performance(folder, criteria):
 STUDIES_WHAT = "start-ups, long current runs, θ × D sweeps, absorption modes, hard cases"
 CFL_WHAT = "the current scenes at CFL 0.2"
 STANDING_WHAT = ("the decay on a linear standing wave periodic in x, on a disordered start, of "
-                 "the scene's scheme, shifting, the gradient corrections and the hydrostatic "
-                 "split, their ordered start, and the hydrostatic residue against the depth")
+                 "the scene's scheme (dp = 0.02, 0.01, 0.005 m), shifting and the correction "
+                 "with shifting (0.02, 0.01 m), the other corrections and the hydrostatic "
+                 "split (0.02 m), ordered starts, and the hydrostatic residue against the "
+                 "depth and the amplitude")
 FRONT_WHAT = ("waves alone at dp = 0.01 m with shifting, with the partial gradient correction "
               "and shifting, and at h = 1.7, 2.0 and 2.5 dp, and the three wave scenes at "
               "dp = 0.02 m with the scene's scheme, shifting and the correction with shifting, "
