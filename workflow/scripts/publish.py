@@ -31,6 +31,7 @@ from pathlib import Path
 import pandas as pd
 import yaml
 from sph.analysis.convergence import pareto_front
+from sph.config import load_scene
 
 ROOT = Path(__file__).resolve().parents[2]
 TIER = ROOT / "docs" / "validation" / "tier"
@@ -690,16 +691,13 @@ def speed_error_runs(folders=(TIER, CONVERGENCE, CFL, FRONT)) -> pd.DataFrame:
         for _, r in se[se.kind == "wave"].iterrows():
             run = man["runs"].get(r.run, {})
             entry = scenes.get(r.run, {})
-            sets = entry.get("set", [])
-            # h/dp is an axis of its own (the point's label), not a scheme (its marker)
-            h = [kv.split("=", 1)[1] for kv in sets if kv.startswith("physics.h_over_dp=")]
-            sets = [kv for kv in sets if not kv.startswith("physics.h_over_dp=")]
-            if h:
-                h_over_dp = float(h[-1])
-            else:
-                sf = ROOT / entry.get("scene", f"config/scenes/{r.scene}.yaml")
-                h_over_dp = float(((yaml.safe_load(sf.read_text()) or {}).get("physics") or {})
-                                  .get("h_over_dp", 2.0)) if sf.is_file() else math.nan
+            # h/dp is an axis of its own (the point's label), not a scheme (its marker): the
+            # run's value as the scene file, its overrides and the schema's default give it
+            sf = ROOT / entry.get("scene", f"config/scenes/{r.scene}.yaml")
+            h_over_dp = (load_scene(sf, entry.get("set", []))["physics"]["h_over_dp"]
+                         if sf.is_file() else math.nan)
+            h = [kv for kv in entry.get("set", []) if kv.startswith("physics.h_over_dp=")]
+            sets = [kv for kv in entry.get("set", []) if kv not in h]
             threads = int(run.get("threads") or 1)
             rows.append({"scene": r.scene, "run": r.run, "publication": folder.name,
                          "cpu": cpu, "dp_m": r.dp_m, "h_over_dp": h_over_dp,
