@@ -2,12 +2,13 @@
 
 Each step, in this fixed order:
   1. sort particles by cell (all per-particle arrays permuted, cell list rebuilt);
-  2. particle shifting (if on); every ``shepard_every`` steps (if on): Shepard density
+  2. particle shifting (if on; with the sums of the last pair pass); every ``shepard_every`` steps (if on): Shepard density
      filter (and, with the Verlet integrator, an Euler step);
   3. equation of state; with extrapolated walls, the walls' pressure from the fluid;
   4. probes, when a sample is due (the state at time t);
   5. parts' ``before_forces`` (impose paddle / buffer kinematics);
-  6. the fused rate pass; parts' ``add_forces`` (sponge);
+  6. the fused rate pass (with shifting, its sums for the next step's shift too); parts'
+     ``add_forces`` (sponge);
   7. variable time step; kick-drift-kick (or Verlet) update; parts' ``after_step``.
 
 The state is one float64 array ``S`` of rows (structure of arrays) plus ``kind`` and ``pid``
@@ -37,6 +38,7 @@ from .scene import Particles, build_fluid, build_tank, constants, domain_box
 
 # the pair pass's correction rows when both the correction and the split are off (unread)
 _NO_CORRECTION = np.zeros((1, 5))
+_NO_SHIFT_SUMS = np.zeros((1, 9))   # shifting off: the pair pass sums none
 ROWS = ("x", "z", "u", "w", "rho", "up", "wp", "rhop")
 TIMED_STAGES = ("neighbour_search", "density_filter_and_eos", "probes", "snapshots", "parts",
                 "forces", "time_step_and_sponge", "integration", "checkpoints")
@@ -226,6 +228,8 @@ class Simulation:
         self.pid, self._pid2 = self._pid2, self.pid
         gather_int(self.cell, self.perm, self._cell2)
         self.cell, self._cell2 = self._cell2, self.cell
+        if self._shift_sums is not None:   # the last pair pass's sums, for this step's shift
+            self._shift_sums = np.take(self._shift_sums, self.perm, axis=0)
 
     def eos(self):
         equation_of_state(self.S[4], self.k.rho0, self.k.c0, self.gz, self.p, self.cs, self.pr,
@@ -253,22 +257,25 @@ class Simulation:
         g, k, S = self.grid, self.k, self.S
         xsu, xsw = (self.xs[0], self.xs[1]) if self.xsph_continuity else (None, None)
         corr = getattr(self, "_corr", None)
+        ss = self._shift_sums
         fam = family_for(getattr(self, "precision", "float64"), corr is not None,
-                         bool(getattr(self, "period", 0.0)))
+                         bool(getattr(self, "period", 0.0)), ss is not None)
         gc, rho_g = (self.gc, self.rho_g) if corr is not None else (0, 0.0)
         if corr is None:
             corr = _NO_CORRECTION
+        if ss is None:
+            ss = _NO_SHIFT_SUMS
         if self.symmetric:
             fam.compute_rates_sym(S[0], S[1], S[2], S[3], S[4], self.pr, self.cs, self.irho,
                               self.hq, self.kind, g.cell_start, g.nx, g.nz, g.period, k.h, k.mass,
                               k.alpha, self.alpha_wall, k.eps, self.alpha_d, self.delta, k.c0,
                               xsu, xsw, corr, gc, rho_g, self.ax, self.az, self.drho, self.xu,
-                              self.xw, self.mu, self.chunks, self._acc)
+                              self.xw, self.mu, ss, self.chunks, self._acc)
             return
         fam.compute_rates(S[0], S[1], S[2], S[3], S[4], self.pr, self.cs, self.irho, self.hq,
                       self.kind, self.cell, g.cell_start, g.nx, g.nz, g.period, k.h, k.mass, k.alpha,
                       self.alpha_wall, k.eps, self.alpha_d, self.delta, k.c0, xsu, xsw, corr, gc,
-                      rho_g, self.ax, self.az, self.drho, self.xu, self.xw, self.mu)
+                      rho_g, self.ax, self.az, self.drho, self.xu, self.xw, self.mu, ss)
 
     def step_bounds(self):
         """The largest fluid |a + g| [m/s^2] and mu term [m/s]."""
@@ -345,10 +352,9 @@ class Simulation:
                                                  *self.reflect_box, self.bed_holes)
 
     def shift(self):
-        """Particle shifting (core/shifting.py), on the sorted state before the EOS."""
+        """Particle shifting (core/shifting.py), on the sorted state before the EOS, with
+        the sums the last pair pass took (at the positions before the last drift)."""
         S, g, k = self.S, self.grid, self.k
-        self.loops.shift_sums(S[0], S[1], S[2], S[3], S[4], self.kind, self.cell, g.cell_start, g.nx,
-                   g.nz, g.period, k.h, k.mass, self.alpha_d, self._shift_sums)
         self.loops.apply_shift(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], self.kind, self.cell,
                     g.cell_start, g.nx, g.nz, g.period, k.h, k.dp, self.shifting, self._shift_sums,
                     self._shift)

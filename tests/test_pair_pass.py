@@ -36,20 +36,28 @@ def _rates(sim, symmetric, delta=0.1):
     head = (S[0], S[1], S[2], S[3], S[4], sim.pr, sim.cs, sim.irho, sim.hq, sim.kind)
     corr = sim._corr if sim._corr is not None else np.zeros((1, 5))
     gc, rho_g = (sim.gc, sim.rho_g) if sim._corr is not None else (0, 0.0)
+    shifted = sim._shift_sums is not None
+    ss = np.full((sim.n, 9), np.nan) if shifted else np.zeros((1, 9))
     tail = (k.h, k.mass, k.alpha, sim.alpha_wall, k.eps, sim.alpha_d, delta, k.c0, xsu, xsw,
-            corr, gc, rho_g, *out)
+            corr, gc, rho_g, *out, ss)
     # the build the scene takes (sph/core/cpu.py, family_for)
-    fam = family_for("float64", sim._corr is not None, bool(sim.period))
+    fam = family_for("float64", sim._corr is not None, bool(sim.period), shifted)
     if symmetric:
         fam.compute_rates_sym(*head, g.cell_start, g.nx, g.nz, g.period, *tail, column_chunks(g.nx),
                           np.zeros((sim.n, 6)))
     else:
         fam.compute_rates(*head, sim.cell, g.cell_start, g.nx, g.nz, g.period, *tail)
-    return dict(zip(NAMES, out))
+    res = dict(zip(NAMES, out))
+    if shifted:
+        res["shift_sums"] = ss
+    return res
 
 
 @pytest.fixture(scope="module", params=[
     ("config/scenes/current_alone.yaml", ["resolution.dp=0.04", "physics.eps=0.5"]),
+    # shifting's sums in the pair pass, every kind present
+    ("config/scenes/current_alone.yaml", ["resolution.dp=0.04", "physics.eps=0.5",
+                                          "physics.shifting=0.05"]),
     ("config/scenes/wave_alone.yaml", ["resolution.dp=0.02", "physics.eps=0.5",
                                        "physics.xsph_continuity=true",
                                        "physics.wall_viscosity=0.3"]),
@@ -57,21 +65,22 @@ def _rates(sim, symmetric, delta=0.1):
     # reverse correction and the hydrostatic split on a disordered start
     ("config/scenes/standing_wave.yaml", ["resolution.dp=0.02", "tank.periodic=true",
                                           "fluid.jitter=0.2", "physics.eps=0.5", "physics.gradient_correction=0.5",
-                                          "physics.hydrostatic_split=true"]),
+                                          "physics.hydrostatic_split=true",
+                                          "physics.shifting=0.05"]),
     # the mean form, tapered
     ("config/scenes/standing_wave.yaml", ["resolution.dp=0.02", "tank.periodic=true",
                                           "fluid.jitter=0.2", "physics.eps=0.5", "physics.gradient_correction=0.7",
                                           "physics.correction_form=mean",
                                           "physics.correction_weight=taper"]),
-], ids=["current_all_kinds", "waves_xsph_continuity", "periodic_reverse_split",
-        "periodic_mean_taper"])
+], ids=["current_all_kinds", "current_shifting_sums", "waves_xsph_continuity",
+        "periodic_reverse_split_shifting", "periodic_mean_taper"])
 def state(request):
     return _state(*request.param)
 
 
 def test_symmetric_equals_gather(state):
     a, b = _rates(state, False), _rates(state, True)
-    for name in NAMES:
+    for name in a:
         scale = np.abs(a[name]).max()
         assert scale > 0, name
         assert np.all(np.isfinite(b[name])), name
@@ -98,8 +107,8 @@ def test_symmetric_result_does_not_depend_on_thread_count(state):
         two = _rates(state, True)
     finally:
         set_threads(prev)
-    for name in NAMES:
-        assert np.array_equal(one[name], two[name]), name
+    for name in one:
+        assert np.array_equal(one[name], two[name]), name   # shifting's sums too
 
 
 def test_column_chunks_are_wide_enough():
@@ -107,3 +116,24 @@ def test_column_chunks_are_wide_enough():
         b = column_chunks(nx)
         assert b[0] == 0 and b[-1] == nx and np.all(np.diff(b) >= 1)
         assert np.all(np.diff(b)[:-1] >= 2)   # the chunk between two of a phase takes its writes
+
+
+def test_the_pair_pass_sums_shiftings_gradients_as_their_own_pass_does(state):
+    """With shifting on, both pair passes write the sums that shifting's own neighbour pass
+    (shift_sums) takes on the same state: C, grad C, grad u, grad w, grad rho, each within
+    1e-11 of its column's largest value (C = 2 and zeros for the kinds that are not fluid)."""
+    if state._shift_sums is None:
+        pytest.skip("shifting off in this state")
+    g, k, S = state.grid, state.k, state.S
+    ref = np.full((state.n, 9), np.nan)
+    state.loops.shift_sums(S[0], S[1], S[2], S[3], S[4], state.kind, state.cell, g.cell_start,
+                           g.nx, g.nz, g.period, k.h, k.mass, state.alpha_d, ref)
+    fluid = state.kind == kinds.FLUID
+    assert 0.5 < np.median(ref[fluid, 0]) < 1.5 and np.all(ref[~fluid, 0] == 2.0)
+    for symmetric in (False, True):
+        ss = _rates(state, symmetric)["shift_sums"]
+        for c in range(9):
+            scale = np.abs(ref[:, c]).max()
+            assert scale > 0, c
+            np.testing.assert_allclose(ss[:, c], ref[:, c], rtol=0, atol=1e-11 * scale,
+                                       err_msg=f"column {c}, symmetric={symmetric}")

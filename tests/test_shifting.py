@@ -55,9 +55,11 @@ def test_shifting_evens_out_a_disordered_start_and_keeps_the_surface():
     pid_top = set(sim.pid[top])
     z_start = np.empty(sim.n)
     z_start[sim.pid] = sim.S[1]
-    for _ in range(40):
+    for _ in range(40):   # the shift takes the sums of the last pair pass
         sim.sort()
         sim.shift()
+        sim.eos()
+        sim.rates()
     spread = _interior_c_spread(sim)
     assert spread < 0.5 * spread0, (spread, spread0)
     fl = sim.kind == kinds.FLUID

@@ -26,16 +26,16 @@ def equation_of_state(rho, rho0, c0, gz, p, cs, pr, irho, hq):
 
 def compute_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz, period,
                   h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw, corr, gc, rho_g,
-                  ax, az, drho, xu, xw, mu_max):
+                  ax, az, drho, xu, xw, mu_max, ss):
     for i in prange(x.shape[0]):
         rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz, period,  # noqa: F821
                  h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw, corr, gc, rho_g,
-                 ax, az, drho, xu, xw, mu_max)
+                 ax, az, drho, xu, xw, mu_max, ss)
 
 
 def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, nz, period,
                       h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
-                      corr, gc, rho_g, ax, az, drho, xu, xw, mu_max, chunks, acc):
+                      corr, gc, rho_g, ax, az, drho, xu, xw, mu_max, ss, chunks, acc):
     n = x.shape[0]
     hf = F(h)  # noqa: F821
     h2 = h * h
@@ -49,9 +49,15 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
     xsph = eps != 0.0   # with eps = 0 the XSPH sums are zero: skip them
     # corr is read only when not plain; a build without CORRECTED compiles the plain terms
     plain = not CORRECTED or (gc == 0 and rho_g == 0.0)  # noqa: F821
+    # shifting's sums (physics.shift_sums_at) in the same pass, each pair's both sides, the
+    # particle's own term in C added at the end
+    shifted = SHIFTED and ss.shape[0] > 1  # noqa: F821
     for i in prange(n):
         for m in range(6):
             acc[i, m] = 0.0
+        if shifted:
+            for m in range(9):
+                ss[i, m] = 0.0
     nch = chunks.shape[0] - 1
     # periodic in x, the last chunk writes into the first: with an odd number of chunks it
     # would run beside it in phase 0, so it runs alone, in a third phase
@@ -95,6 +101,15 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
                         sxu = 0.0
                         sxw = 0.0
                         smu = 0.0
+                        sc = 0.0
+                        scx = 0.0
+                        scz = 0.0
+                        sux = 0.0
+                        suz = 0.0
+                        swx = 0.0
+                        swz = 0.0
+                        srx = 0.0
+                        srz = 0.0
                         for rx in range(cx, xr + 1):
                             col, sh = column_wrap(rx, nx, period)  # noqa: F821
                             xs = xi - sh   # the receiver seen from this column's images
@@ -121,6 +136,37 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
                                 du = F(ui - u[j])  # noqa: F821
                                 dw = F(wvi - w[j])  # noqa: F821
                                 vr = du * dx + dw * dz
+                                if shifted and (fi or fj):
+                                    wq = kernel_w(q, adf)  # noqa: F821
+                                    drj = rho[j] - rhoi
+                                    if fi:   # i receives: grad_i W = f (dx, dz), j's volume
+                                        vj = mass / rho[j]
+                                        gxs = vj * f * dx
+                                        gzs = vj * f * dz
+                                        sc += vj * wq
+                                        scx += gxs
+                                        scz += gzs
+                                        if mj:
+                                            sux -= du * gxs
+                                            suz -= du * gzs
+                                            swx -= dw * gxs
+                                            swz -= dw * gzs
+                                            srx += drj * gxs
+                                            srz += drj * gzs
+                                    if fj:   # j receives: grad_j W = -f (dx, dz), i's volume
+                                        vi = mass / rhoi
+                                        gxs = vi * f * dx
+                                        gzs = vi * f * dz
+                                        ss[j, 0] += vi * wq
+                                        ss[j, 1] -= gxs
+                                        ss[j, 2] -= gzs
+                                        if mi:
+                                            ss[j, 3] -= du * gxs
+                                            ss[j, 4] -= du * gzs
+                                            ss[j, 5] -= dw * gxs
+                                            ss[j, 6] -= dw * gzs
+                                            ss[j, 7] += drj * gxs
+                                            ss[j, 8] += drj * gzs
                                 if plain:
                                     if xsu is not None:
                                         cont = (F(uci - u[j] - xsu[j]) * dx  # noqa: F821
@@ -205,7 +251,24 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
                         acc[i, 4] += sxw
                         if smu > acc[i, 5]:
                             acc[i, 5] = smu
+                        if shifted and fi:
+                            ss[i, 0] += sc
+                            ss[i, 1] += scx
+                            ss[i, 2] += scz
+                            ss[i, 3] += sux
+                            ss[i, 4] += suz
+                            ss[i, 5] += swx
+                            ss[i, 6] += swz
+                            ss[i, 7] += srx
+                            ss[i, 8] += srz
     em = eps * mass
+    if shifted:
+        w0 = kernel_w(F(0.0), adf)  # noqa: F821
+        for i in prange(n):
+            if kind[i] == FLUID:  # noqa: F821
+                ss[i, 0] += mass / rho[i] * w0   # the particle's own term
+            else:
+                no_shift_sums_at(i, ss)  # noqa: F821
     for i in prange(n):
         ax[i] = mass * acc[i, 0]
         az[i] = mass * acc[i, 1]
@@ -330,30 +393,33 @@ def _body(fn):
 _BODIES = ("rates_at", "fluid_rates_at", "wall_rates_at")
 
 
-def _build(precision: str, loops, corrected=False, periodic=False):
+def _build(precision: str, loops, corrected=False, periodic=False, shifted=False):
     funcs = [(fn, _body if fn.__name__ in _BODIES else _inline) for fn in physics_functions()]
     funcs += [(fn, njit if fn.__name__ in _SERIAL else njit_parallel) for fn in loops]
     tag = f"cpu_{precision}" + ("_corrected" if corrected else "") + \
-        ("_periodic" if periodic else "")
+        ("_periodic" if periodic else "") + ("_shifted" if shifted else "")
     return family(funcs, tag, precision,
-                  extra={"CORRECTED": bool(corrected), "PERIODIC": bool(periodic)})
+                  extra={"CORRECTED": bool(corrected), "PERIODIC": bool(periodic),
+                         "SHIFTED": bool(shifted)})
 
 
 # the default build: the plain pair terms and clipped windows (a scene with the correction
 # or the split, or periodic in x, takes a build of its own: family_for)
 F64 = _build("float64", _LOOPS)
-_FAMILIES = {("float64", False, False): F64}
+_FAMILIES = {("float64", False, False, False): F64}
 
 
-def family_for(precision: str = "float64", corrected: bool = False, periodic: bool = False):
+def family_for(precision: str = "float64", corrected: bool = False, periodic: bool = False,
+               shifted: bool = False):
     """The CPU family of ``physics.precision``, with the pair pass that takes the gradient
     correction and the hydrostatic split (``corrected``) and windows that wrap
-    (``periodic``): every loop for float64, the pair pass alone for mixed (its other loops
-    are float64's). The builds without them compile neither, so the default pair pass is
-    the plain one (its speed is the engine's before them: docs/notes/pair-pass-performance.md)."""
-    key = (precision, bool(corrected), bool(periodic))
+    (``periodic``) and a pair pass that sums shifting's gradients (``shifted``): every
+    loop for float64, the pair pass alone for mixed (its other loops are float64's). The
+    builds without them compile none, so the default pair pass is the plain one (its speed
+    is the engine's before them: docs/notes/pair-pass-performance.md)."""
+    key = (precision, bool(corrected), bool(periodic), bool(shifted))
     if key not in _FAMILIES:
         loops = _LOOPS if precision == "float64" else [fn for fn in _LOOPS
                                                        if fn.__name__ in _PAIR_PASS]
-        _FAMILIES[key] = _build(precision, loops, corrected, periodic)
+        _FAMILIES[key] = _build(precision, loops, corrected, periodic, shifted)
     return _FAMILIES[key]

@@ -44,6 +44,10 @@ CORRECTED = True
 # build without compiles the clipped window alone
 PERIODIC = True
 
+# likewise whether a build's pair pass sums shifting's gradients (``ss``, read when it has a
+# row a particle): a build without compiles the pair terms alone
+SHIFTED = True
+
 # particle shifting (sph/core/shifting.py)
 SURFACE_C = 0.9
 FREE_C = 0.5
@@ -225,10 +229,12 @@ def eos_at(i, rho, rho0, c0, gz, p, cs, pr, irho, hq):
 # ---------------------------------------------------------------- the gather pass (rates.py)
 def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz, period,
                    h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
-                   corr, gc, rho_g, ax, az, drho, xu, xw, mu_max):
+                   corr, gc, rho_g, ax, az, drho, xu, xw, mu_max, ss):
     """``corr``: the correction pass's rows (:func:`correction_at`), read only with ``gc``
     (0 off, 1 the reverse pair form, 2 the mean form) or ``rho_g`` (rho0 g of the
-    hydrostatic split; 0 off) on: with both off, any array (the plain pair terms)."""
+    hydrostatic split; 0 off) on: with both off, any array (the plain pair terms).
+    ``ss``: shifting's sums of particle i (:func:`shift_sums_at`'s row), written when it has
+    a row a particle (shifting on), in the same pass."""
     hf = F(h)
     h2 = h * h
     r2max = 4.0 * h2
@@ -262,6 +268,16 @@ def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start,
     sxw = 0.0
     smu = 0.0
     sdd = 0.0
+    shifted = SHIFTED and ss.shape[0] > 1
+    sc = 0.0
+    scx = 0.0
+    scz = 0.0
+    sux = 0.0
+    suz = 0.0
+    swx = 0.0
+    swz = 0.0
+    srx = 0.0
+    srz = 0.0
     for rx in range(xa, xb + 1):
         col, sh = column_wrap(rx, nx, period)
         xs = xi - sh   # the receiver seen from this column's images
@@ -277,6 +293,20 @@ def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start,
             du = F(ui - u[j])
             dw = F(wi - w[j])
             vr = du * dx + dw * dz
+            if shifted:   # shifting's sums (shift_sums_at), the receiver's side
+                vj = mass / rho[j]
+                sc += vj * kernel_w(q, adf)
+                gxs = vj * f * dx
+                gzs = vj * f * dz
+                scx += gxs
+                scz += gzs
+                if is_moving(kind[j]):
+                    sux -= du * gxs
+                    suz -= du * gzs
+                    swx -= dw * gxs
+                    swz -= dw * gzs
+                    srx += (rho[j] - rhoi) * gxs
+                    srz += (rho[j] - rhoi) * gzs
             if plain:
                 if xsu is not None:
                     sdr += (F(uci - u[j] - xsu[j]) * dx + F(wci - w[j] - xsw[j]) * dz) * f
@@ -325,6 +355,24 @@ def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start,
     xu[i] = eps * mass * sxu
     xw[i] = eps * mass * sxw
     mu_max[i] = smu
+    if shifted:
+        ss[i, 0] = sc
+        ss[i, 1] = scx
+        ss[i, 2] = scz
+        ss[i, 3] = sux
+        ss[i, 4] = suz
+        ss[i, 5] = swx
+        ss[i, 6] = swz
+        ss[i, 7] = srx
+        ss[i, 8] = srz
+
+
+def no_shift_sums_at(i, ss):
+    """Shifting's row of a particle that is not fluid: C = 2 (never surface), the rest 0."""
+    if SHIFTED and ss.shape[0] > 1:
+        ss[i, 0] = 2.0
+        for c in range(1, 9):
+            ss[i, c] = 0.0
 
 
 def wall_rates_at(i, x, z, u, w, kind, cell, cell_start, nx, nz, period, h, mass, alpha_d, xsu, xsw,
@@ -367,15 +415,18 @@ def wall_rates_at(i, x, z, u, w, kind, cell, cell_start, nx, nz, period, h, mass
 
 def rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz, period,
              h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw, corr, gc, rho_g,
-             ax, az, drho, xu, xw, mu_max):
-    """Fluid i: pressure + viscous acceleration, continuity, XSPH, mu_max; wall or paddle i:
-    continuity from fluid and buffer neighbours; other kinds: nothing."""
+             ax, az, drho, xu, xw, mu_max, ss):
+    """Fluid i: pressure + viscous acceleration, continuity, XSPH, mu_max (and shifting's
+    sums, with ``ss``); wall or paddle i: continuity from fluid and buffer neighbours; other
+    kinds: nothing."""
     ki = kind[i]
     if ki == FLUID:
         fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz,
                        period, h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
-                       corr, gc, rho_g, ax, az, drho, xu, xw, mu_max)
-    elif ki == WALL or ki == PADDLE:
+                       corr, gc, rho_g, ax, az, drho, xu, xw, mu_max, ss)
+        return
+    no_shift_sums_at(i, ss)
+    if ki == WALL or ki == PADDLE:
         wall_rates_at(i, x, z, u, w, kind, cell, cell_start, nx, nz, period, h, mass, alpha_d,
                       xsu, xsw, ax, az, drho, xu, xw, mu_max)
     else:

@@ -20,7 +20,9 @@ from .physics import FREE_C, SHIFT_MAX, SURFACE_C  # noqa: F401
 
 # the CPU loops over the one source's bodies (sph/core/physics.py):
 # shift_sums: per fluid particle, a row of ``out``: C, grad C (2), grad u (2), grad w (2),
-#   grad rho (2); other kinds: C = 2 (never surface), the rest 0.
+#   grad rho (2); other kinds: C = 2 (never surface), the rest 0. The step does not call
+#   it: the pair pass takes the same sums (its ``ss``) for the next step's shift; this pass
+#   is the reference the tests hold the pair pass's sums to.
 # apply_shift: shift the fluid particles (see the module); ``shift`` (n, 2) gets each
 #   particle's shift [m] (0 for the others). The shifts are found first and applied after,
 #   so that no particle moves while another reads its position.

@@ -41,16 +41,17 @@ def unsupported(cfg) -> list[str]:
 _FAMILIES = {}
 
 
-def _family(precision, corrected=False, periodic=False):
+def _family(precision, corrected=False, periodic=False, shifted=False):
     """The cuda family of a precision, compiled once a process (its kernels compile on
-    their first launch): every kernel for float64 without the correction, the pair pass
-    alone for the others (``corrected``: the pair pass that takes the correction and the
-    split; ``periodic``: windows that wrap)."""
-    key = (precision, corrected, periodic)
+    their first launch): every kernel for float64 without the correction or shifting's
+    sums, the pair pass alone for the others (``corrected``: the pair pass that takes the
+    correction and the split; ``periodic``: windows that wrap; ``shifted``: the pair pass
+    that sums shifting's gradients)."""
+    key = (precision, corrected, periodic, shifted)
     if key not in _FAMILIES:
-        every = precision == "float64" and not corrected
+        every = precision == "float64" and not corrected and not shifted
         _FAMILIES[key] = K.build(precision, kernels=K.KERNELS if every else (K.k_rates,),
-                                 corrected=corrected, periodic=periodic)
+                                 corrected=corrected, periodic=periodic, shifted=shifted)
     return _FAMILIES[key]
 
 
@@ -134,7 +135,7 @@ class CudaSimulation(Simulation):
         periodic = bool(self.period)
         self.fam = _family("float64", False, periodic)
         self.fam_pairs = _family(self.precision, self.__dict__.get("_corr") is not None,
-                                 periodic)
+                                 periodic, self.shifting > 0)
         self.loops = DeviceLoops(self.fam)
         self.to_device()
 
@@ -184,9 +185,13 @@ class CudaSimulation(Simulation):
         # the correction pass's rows (unread with the correction and the split off)
         corr = self.__dict__.get("_corr")
         self.d_corr = cuda.to_device(corr if corr is not None else np.zeros((1, 5)))
+        # shifting's sums: the pair pass writes them, the next step's shift reads them
         if self.shifting > 0:
             self.d_shift_sums = cuda.to_device(self._shift_sums)
+            self.d_shift_sums2 = cuda.device_array_like(self.d_shift_sums)
             self.d_shift = cuda.to_device(self._shift)
+        else:
+            self.d_shift_sums = cuda.to_device(np.zeros((1, 9)))
 
     def to_host(self):
         """Copy the device state into the host arrays (a checkpoint pickles those)."""
@@ -199,6 +204,8 @@ class CudaSimulation(Simulation):
             setattr(self, name, getattr(self, "d_" + name).copy_to_host())
         if self.xs is not None:
             self.xs = self.d_xs.copy_to_host()
+        if self.shifting > 0:
+            self._shift_sums = self.d_shift_sums.copy_to_host()
         self.n_reflected = int(self.d_reflected.copy_to_host()[0])
 
     def __getstate__(self):
@@ -249,6 +256,10 @@ class CudaSimulation(Simulation):
         self.d_pid, self.d_pid2 = self.d_pid2, self.d_pid
         f.k_gather_int[bn, K.BLOCK](self.d_cell, self.d_perm, self.d_cell2)
         self.d_cell, self.d_cell2 = self.d_cell2, self.d_cell
+        if self.shifting > 0:   # the last pair pass's sums, for this step's shift
+            f.k_gather_particles[bn, K.BLOCK](self.d_shift_sums, self.d_perm,
+                                              self.d_shift_sums2)
+            self.d_shift_sums, self.d_shift_sums2 = self.d_shift_sums2, self.d_shift_sums
 
     def eos(self):
         k = self.k
@@ -273,9 +284,7 @@ class CudaSimulation(Simulation):
     def shift(self):
         g, k, S, bn = self.grid, self.k, self.d_S, _blocks(self.n)
         f = self.fam
-        f.k_shift_sums[bn, K.BLOCK](S[0], S[1], S[2], S[3], S[4], self.d_kind, self.d_cell,
-                                    self.d_cell_start, g.nx, g.nz, g.period, k.h, k.mass, self.alpha_d,
-                                    self.d_shift_sums)
+        # the sums are the last pair pass's (k_rates), sorted with the state
         f.k_shift_of[bn, K.BLOCK](S[0], S[1], self.d_kind, self.d_cell, self.d_cell_start,
                                   g.nx, g.nz, g.period, k.h, k.dp, self.shifting, self.d_shift_sums,
                                   self.d_shift)
@@ -292,7 +301,7 @@ class CudaSimulation(Simulation):
             self.d_kind, self.d_cell, self.d_cell_start, g.nx, g.nz, g.period, k.h, k.mass, k.alpha,
             self.alpha_wall, k.eps, self.alpha_d, self.delta, k.c0, self.d_xs[0],
             self.d_xs[1], self.d_corr, self.gc, self.rho_g, self.d_ax, self.d_az, self.d_drho,
-            self.d_xu, self.d_xw, self.d_mu)
+            self.d_xu, self.d_xw, self.d_mu, self.d_shift_sums)
 
     def correct(self):
         g, k, S = self.grid, self.k, self.d_S

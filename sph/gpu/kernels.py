@@ -91,6 +91,15 @@ def k_gather_rows(src, perm, dst):
             dst[f, k] = src[f, j]
 
 
+def k_gather_particles(src, perm, dst):
+    """dst[k, :] = src[perm[k], :]: a particle-major array (n, m) in the sorted order."""
+    k = cuda.grid(1)
+    if k < perm.shape[0]:
+        j = perm[k]
+        for c in range(src.shape[1]):
+            dst[k, c] = src[j, c]
+
+
 def k_gather_int(src, perm, dst):
     k = cuda.grid(1)
     if k < perm.shape[0]:
@@ -126,13 +135,6 @@ def k_take_density(rho, rhoh, rho_f, kdk):
         rho[i] = rho_f[i]
 
 
-def k_shift_sums(x, z, u, w, rho, kind, cell, cell_start, nx, nz, period, h, mass, alpha_d, out):
-    i = cuda.grid(1)
-    if i < x.shape[0]:
-        shift_sums_at(i, x, z, u, w, rho, kind, cell, cell_start, nx, nz, period, h, mass,  # noqa: F821
-                      alpha_d, out)
-
-
 def k_shift_of(x, z, kind, cell, cell_start, nx, nz, period, h, dp, a, sums, shift):
     i = cuda.grid(1)
     if i < x.shape[0]:
@@ -147,12 +149,12 @@ def k_shift_apply(x, z, u, w, rho, uh, wh, rhoh, sums, shift):
 
 def k_rates(x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz, period, h, mass,
             alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw, corr, gc, rho_g, ax, az, drho,
-            xu, xw, mu_max):
+            xu, xw, mu_max, ss):
     i = cuda.grid(1)
     if i < x.shape[0]:
         rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz, period,  # noqa: F821
                  h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw, corr, gc, rho_g,
-                 ax, az, drho, xu, xw, mu_max)
+                 ax, az, drho, xu, xw, mu_max, ss)
 
 
 def k_correction(x, z, rho, kind, cell, cell_start, nx, nz, period, h, mass, alpha_d, theta,
@@ -242,13 +244,14 @@ def k_gauges(gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx,
                  nz, period, h, mass, alpha_d, out)
 
 
-KERNELS = (k_fill, k_cells, k_scan, k_scatter, k_order_cells, k_gather_rows, k_gather_int,
-           k_eos, k_wall_pressure, k_shepard, k_take_density, k_shift_sums, k_shift_of,
+KERNELS = (k_fill, k_cells, k_scan, k_scatter, k_order_cells, k_gather_rows,
+           k_gather_particles, k_gather_int,
+           k_eos, k_wall_pressure, k_shepard, k_take_density, k_shift_of,
            k_shift_apply, k_rates, k_correction, k_wrap, k_bounds, k_kdk, k_verlet, k_copy, k_reflect, k_sponge,
            k_gauges)
 PAIR_KERNELS = ("k_rates",)
 # the kernels whose neighbour windows wrap in a periodic domain
-WINDOW_KERNELS = ("k_wall_pressure", "k_shepard", "k_shift_sums", "k_shift_of", "k_rates",
+WINDOW_KERNELS = ("k_wall_pressure", "k_shepard", "k_shift_of", "k_rates",
                   "k_correction", "k_gauges")
 
 
@@ -257,17 +260,19 @@ def _device(fn):
 
 
 def build(precision: str = "float64", kernel_jit=None, kernels=KERNELS, corrected=False,
-          periodic=False):
+          periodic=False, shifted=False):
     """The cuda family: the one source as device functions, the kernels as kernels.
     ``kernel_jit``: how a kernel is compiled (default ``cuda.jit``; the compile check
     passes its own, to get each kernel's PTX without a device). ``corrected``: the pair
     pass with the gradient correction and the hydrostatic split (a scene with either on);
-    ``periodic``: windows that wrap (``tank.periodic``). Without, the plain pair terms and
-    the clipped windows alone, which keeps the kernels' registers."""
+    ``periodic``: windows that wrap (``tank.periodic``); ``shifted``: the pair pass that
+    sums shifting's gradients for the next step's shift (``physics.shifting`` > 0). Without,
+    the plain pair terms and the clipped windows alone, which keeps the kernels' registers."""
     kj = kernel_jit or cuda.jit
     funcs = [(fn, _device) for fn in physics_functions()]
     funcs += [(fn, kj) for fn in kernels]
     tag = f"cuda_{precision}" + ("_corrected" if corrected else "") + \
-        ("_periodic" if periodic else "")
+        ("_periodic" if periodic else "") + ("_shifted" if shifted else "")
     return family(funcs, tag, precision,
-                  extra={"CORRECTED": bool(corrected), "PERIODIC": bool(periodic)})
+                  extra={"CORRECTED": bool(corrected), "PERIODIC": bool(periodic),
+                         "SHIFTED": bool(shifted)})

@@ -118,7 +118,7 @@ def pair_counts(dp=0.01, h_over_dp=2.5, length=0.4, depth=0.2):
                                                   Fl(math.sqrt(v)))[1], floor=math.floor)
     fam = family([(fn, lambda f: f) for fn in physics_functions()], "count", "float64",
                  extra={"F": Fl, "math": mathc, "CORRECTED": False,
-                        "PERIODIC": False})
+                        "PERIODIC": False, "SHIFTED": False})
     x, z = sim.S[0], sim.S[1]
     # interior fluid: full kernel support, no wall or surface within 2h
     pick = np.where((sim.kind == 0) & (x > 3 * k.h) & (x < length - 3 * k.h)
@@ -143,7 +143,7 @@ def pair_counts(dp=0.01, h_over_dp=2.5, length=0.4, depth=0.2):
                            g.cell_start, g.nx, g.nz, g.period, Fl(k.h), Fl(k.mass), Fl(k.alpha),
                            Fl(sim.alpha_wall), Fl(k.eps), Fl(sim.alpha_d), Fl(sim.delta),
                            Fl(k.c0), None, None, np.zeros((1, 5)), 0, 0.0,
-                           *zero)
+                           *zero, np.zeros((1, 9)))
     return {"particles_counted": len(pick), "candidates_per_particle": cand / len(pick),
             "neighbours_per_particle": near / len(pick),
             "ops_per_particle": {kk: v / len(pick) for kk, v in C.n.items()},
