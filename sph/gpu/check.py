@@ -38,16 +38,19 @@ SCENES = (
       "physics.gradient_correction=0.5", "physics.hydrostatic_split=true",
       "probes.gauges=[]"]),
 )
-# a kernel's name in the table for its builds with the correction, with wrapping windows
+# a kernel's name in the table for its builds with the correction, with wrapping windows,
+# with shifting's sums in the pair pass
 CORRECTED_SUFFIX = "+correction"
 PERIODIC_SUFFIX = "+periodic"
+SHIFTED_SUFFIX = "+shifting"
 
 
-def _name(kernel, corrected, periodic):
-    """A kernel's name in the table: the builds differ only in the pair pass (corrected)
-    and in the kernels with neighbour windows (periodic)."""
+def _name(kernel, corrected, periodic, shifted=False):
+    """A kernel's name in the table: the builds differ only in the pair pass (corrected,
+    shifted) and in the kernels with neighbour windows (periodic)."""
     from .kernels import PAIR_KERNELS, WINDOW_KERNELS
     return (kernel + (CORRECTED_SUFFIX if corrected and kernel in PAIR_KERNELS else "")
+            + (SHIFTED_SUFFIX if shifted and kernel in PAIR_KERNELS else "")
             + (PERIODIC_SUFFIX if periodic and kernel in WINDOW_KERNELS else ""))
 # per SM, for sm_80 and sm_90 alike: registers, threads, blocks; registers are allocated to
 # a warp in units of 256
@@ -88,11 +91,11 @@ def _typeof(a):
 
 
 class _Recorder:
-    def __init__(self, fn, seen, log=None, corrected=False, periodic=False):
+    def __init__(self, fn, seen, log=None, corrected=False, periodic=False, shifted=False):
         self.fn = fn
         self.seen = seen
         self.log = log
-        self.name = _name(fn.__name__, corrected, periodic)
+        self.name = _name(fn.__name__, corrected, periodic, shifted)
 
     def __getitem__(self, config):
         def launch(*args):
@@ -114,12 +117,13 @@ def _recording(seen, log=None, precisions=PRECISIONS):
     for prec in precisions:
         for corrected in (False, True):
             for periodic in (False, True):
-                every = prec == "float64" and not corrected
-                B._FAMILIES[(prec, corrected, periodic)] = K.build(
-                    prec, kernel_jit=lambda fn, c=corrected, w=periodic:
-                    _Recorder(fn, seen, log, c, w),
-                    kernels=K.KERNELS if every else (K.k_rates,), corrected=corrected,
-                    periodic=periodic)
+                for shifted in (False, True):
+                    every = prec == "float64" and not corrected and not shifted
+                    B._FAMILIES[(prec, corrected, periodic, shifted)] = K.build(
+                        prec, kernel_jit=lambda fn, c=corrected, w=periodic, s=shifted:
+                        _Recorder(fn, seen, log, c, w, s),
+                        kernels=K.KERNELS if every else (K.k_rates,), corrected=corrected,
+                        periodic=periodic, shifted=shifted)
     try:
         yield B.CudaSimulation
     finally:
@@ -222,12 +226,15 @@ def compile_table(seen=None, targets=TARGETS, root="."):
     seen = seen if seen is not None else signatures(root)
     exe = ptxas()
     rows = []
-    fams = {(p, c, w): K.build(p, kernel_jit=lambda fn: fn, corrected=c, periodic=w)
-            for p in PRECISIONS for c in (False, True) for w in (False, True)}
+    fams = {(p, c, w, s): K.build(p, kernel_jit=lambda fn: fn, corrected=c, periodic=w,
+                                  shifted=s)
+            for p in PRECISIONS for c in (False, True) for w in (False, True)
+            for s in (False, True)}
     with tempfile.TemporaryDirectory() as tmp:
         for name in sorted(seen):
             corrected = CORRECTED_SUFFIX in name
             periodic = PERIODIC_SUFFIX in name
+            shifted = SHIFTED_SUFFIX in name
             kernel = name.split("+")[0]
             for prec in PRECISIONS:
                 if prec != "float64" and kernel not in K.PAIR_KERNELS:
@@ -236,7 +243,8 @@ def compile_table(seen=None, targets=TARGETS, root="."):
                     for sig in sorted(seen[name], key=str):
                         with _no_device(cc):
                             ptx, _ = cuda.compile_ptx(
-                                getattr(fams[(prec, corrected, periodic)], kernel), sig, cc=cc)
+                                getattr(fams[(prec, corrected, periodic, shifted)], kernel),
+                                sig, cc=cc)
                         f = os.path.join(tmp, f"{name}.ptx")
                         with open(f, "w") as fh:
                             fh.write(ptx)
