@@ -87,3 +87,39 @@ def test_out_of_range_values_are_refused(key, value):
     from sph.config import ConfigError
     with pytest.raises(ConfigError, match=key.split(".")[1]):
         load_scene(SCENE, [f"{key}={value}"])
+
+
+def test_the_shift_takes_the_normal_out_exactly_within_2h_of_the_surface_layer():
+    """The surface test, by brute force over every pair: a fluid particle is near the
+    surface when a particle of kernel sum under SURFACE_C lies within 2h of it; there its
+    shift along grad C is taken out, elsewhere the shift is -A h^2 grad C, both capped."""
+    from sph.core.shifting import FREE_C, SHIFT_MAX, SURFACE_C, apply_shift, shift_sums
+    sim = _sim("fluid.jitter=0.2", "physics.shifting=0.05")
+    g, k, S = sim.grid, sim.k, sim.S
+    sums = sim._shift_sums
+    shift_sums(S[0], S[1], S[2], S[3], S[4], sim.kind, sim.cell, g.cell_start, g.nx, g.nz,
+               g.period, k.h, k.mass, sim.alpha_d, sums)
+    x, z = S[0].copy(), S[1].copy()
+    T = S.copy()
+    apply_shift(T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], sim.kind, sim.cell,
+                g.cell_start, g.nx, g.nz, g.period, k.h, k.dp, sim.shifting, sums, sim._shift)
+    low = np.flatnonzero(sums[:, 0] < SURFACE_C)
+    near = np.zeros(sim.n, bool)
+    for j in low:
+        near |= (x - x[j]) ** 2 + (z - z[j]) ** 2 < 4 * k.h * k.h
+    fl = (sim.kind == kinds.FLUID) & (sums[:, 0] >= FREE_C)
+    want = np.zeros((sim.n, 2))
+    gc = sums[:, 1:3]
+    want[fl] = -sim.shifting * k.h ** 2 * gc[fl]
+    nrm = gc / np.maximum(np.linalg.norm(gc, axis=1), 1e-300)[:, None]
+    sn = np.sum(want * nrm, axis=1)
+    s = fl & near
+    want[s] -= sn[s, None] * nrm[s]
+    mag = np.linalg.norm(want, axis=1)
+    cap = mag > SHIFT_MAX * k.dp
+    want[cap] *= (SHIFT_MAX * k.dp / mag[cap])[:, None]
+    # both kinds of fluid particle are there, and the shift differs between the two forms
+    assert 50 < np.count_nonzero(fl & near) < np.count_nonzero(fl) - 50
+    assert np.abs(sn[s]).max() > 1e-3 * np.abs(want[fl]).max()
+    np.testing.assert_allclose(sim._shift, want, rtol=0, atol=1e-12 * np.abs(want).max())
+    np.testing.assert_allclose(T[0] - x, sim._shift[:, 0], rtol=0, atol=1e-15)

@@ -327,7 +327,11 @@ def apply_shift(x, z, u, w, rho, uh, wh, rhoh, kind, cell, cell_start, nx, nz, p
                 sums, shift):
     n = x.shape[0]
     for i in prange(n):
-        shift_of_at(i, x, z, kind, cell, cell_start, nx, nz, period, h, dp, a, sums, shift)  # noqa: F821
+        shift[i, 0] = 0.0
+    for j in prange(n):   # the surface layer marks its neighbours: a pass over that layer only
+        shift_mark_at(j, x, z, cell, cell_start, nx, nz, period, h, sums, shift)  # noqa: F821
+    for i in prange(n):
+        shift_of_at(i, kind, h, dp, a, sums, shift)  # noqa: F821
     for i in prange(n):
         shift_apply_at(i, x, z, u, w, rho, uh, wh, rhoh, sums, shift)  # noqa: F821
 

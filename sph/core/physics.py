@@ -660,35 +660,39 @@ def shift_sums_at(i, x, z, u, w, rho, kind, cell, cell_start, nx, nz, period, h,
     out[i, 8] = srz
 
 
-def shift_of_at(i, x, z, kind, cell, cell_start, nx, nz, period, h, dp, a, sums, shift):
+def shift_mark_at(j, x, z, cell, cell_start, nx, nz, period, h, sums, shift):
+    """A particle of kernel sum under SURFACE_C marks every particle within 2h of it (itself
+    included) as near the surface: shift[i, 0] = 1. The marks only ever write 1, so two
+    threads marking one particle agree; shift_of_at reads them after every mark is made."""
+    if sums[j, 0] >= SURFACE_C:
+        return
+    r2max = 4.0 * h * h
+    xa, xb, za, zb = cell_window(cell[j], nx, nz, period)
+    for rx in range(xa, xb + 1):
+        col, sh = column_wrap(rx, nx, period)
+        xs = x[j] - sh   # the marker seen from this column's images
+        i0, i1 = column_slice(cell_start, col, za, zb, nz)
+        for i in range(i0, i1):
+            dx = xs - x[i]
+            dz = z[j] - z[i]
+            if dx * dx + dz * dz < r2max:
+                shift[i, 0] = 1.0
+
+
+def shift_of_at(i, kind, h, dp, a, sums, shift):
+    """The shift of fluid particle i, its component along grad C taken out where it is
+    marked near the surface (shift_mark_at, after shift[:, 0] = 0)."""
+    surface = shift[i, 0] != 0.0
     shift[i, 0] = 0.0
     shift[i, 1] = 0.0
     if kind[i] != FLUID or sums[i, 0] < FREE_C:
         return
-    r2max = 4.0 * h * h
     coef = a * h * h
     cap = SHIFT_MAX * dp
     gcx = sums[i, 1]
     gcz = sums[i, 2]
     sx = -coef * gcx
     sz = -coef * gcz
-    surface = sums[i, 0] < SURFACE_C
-    if not surface:
-        xa, xb, za, zb = cell_window(cell[i], nx, nz, period)
-        for rx in range(xa, xb + 1):
-            col, sh = column_wrap(rx, nx, period)
-            xs = x[i] - sh   # the receiver seen from this column's images
-            j0, j1 = column_slice(cell_start, col, za, zb, nz)
-            for j in range(j0, j1):
-                if sums[j, 0] >= SURFACE_C:
-                    continue
-                dx = xs - x[j]
-                dz = z[i] - z[j]
-                if dx * dx + dz * dz < r2max:
-                    surface = True
-                    break
-            if surface:
-                break
     if surface:
         g = math.sqrt(gcx * gcx + gcz * gcz)
         if g > 0.0:

@@ -24,7 +24,9 @@ from .physics import FREE_C, SHIFT_MAX, SURFACE_C  # noqa: F401
 #   it: the pair pass takes the same sums (its ``ss``) for the next step's shift; this pass
 #   is the reference the tests hold the pair pass's sums to.
 # apply_shift: shift the fluid particles (see the module); ``shift`` (n, 2) gets each
-#   particle's shift [m] (0 for the others). The shifts are found first and applied after,
-#   so that no particle moves while another reads its position.
+#   particle's shift [m] (0 for the others). The particles under SURFACE_C first mark their
+#   neighbours within 2h (a pass over the surface layer only, not a scan by every particle),
+#   then the shifts are found, and applied after, so that no particle moves while another
+#   reads its position.
 shift_sums = F64.shift_sums
 apply_shift = F64.apply_shift

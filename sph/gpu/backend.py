@@ -285,8 +285,11 @@ class CudaSimulation(Simulation):
         g, k, S, bn = self.grid, self.k, self.d_S, _blocks(self.n)
         f = self.fam
         # the sums are the last pair pass's (k_rates), sorted with the state
-        f.k_shift_of[bn, K.BLOCK](S[0], S[1], self.d_kind, self.d_cell, self.d_cell_start,
-                                  g.nx, g.nz, g.period, k.h, k.dp, self.shifting, self.d_shift_sums,
+        flat = self.d_shift.reshape(2 * self.n)   # the marks start at 0 (shift_mark_at)
+        f.k_fill[_blocks(2 * self.n), K.BLOCK](flat, 0.0)
+        f.k_shift_mark[bn, K.BLOCK](S[0], S[1], self.d_cell, self.d_cell_start, g.nx, g.nz,
+                                    g.period, k.h, self.d_shift_sums, self.d_shift)
+        f.k_shift_of[bn, K.BLOCK](self.d_kind, k.h, k.dp, self.shifting, self.d_shift_sums,
                                   self.d_shift)
         f.k_shift_apply[bn, K.BLOCK](S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7],
                                      self.d_shift_sums, self.d_shift)

@@ -135,10 +135,16 @@ def k_take_density(rho, rhoh, rho_f, kdk):
         rho[i] = rho_f[i]
 
 
-def k_shift_of(x, z, kind, cell, cell_start, nx, nz, period, h, dp, a, sums, shift):
+def k_shift_mark(x, z, cell, cell_start, nx, nz, period, h, sums, shift):
+    j = cuda.grid(1)
+    if j < x.shape[0]:
+        shift_mark_at(j, x, z, cell, cell_start, nx, nz, period, h, sums, shift)  # noqa: F821
+
+
+def k_shift_of(kind, h, dp, a, sums, shift):
     i = cuda.grid(1)
-    if i < x.shape[0]:
-        shift_of_at(i, x, z, kind, cell, cell_start, nx, nz, period, h, dp, a, sums, shift)  # noqa: F821
+    if i < kind.shape[0]:
+        shift_of_at(i, kind, h, dp, a, sums, shift)  # noqa: F821
 
 
 def k_shift_apply(x, z, u, w, rho, uh, wh, rhoh, sums, shift):
@@ -246,12 +252,12 @@ def k_gauges(gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx,
 
 KERNELS = (k_fill, k_cells, k_scan, k_scatter, k_order_cells, k_gather_rows,
            k_gather_particles, k_gather_int,
-           k_eos, k_wall_pressure, k_shepard, k_take_density, k_shift_of,
+           k_eos, k_wall_pressure, k_shepard, k_take_density, k_shift_mark, k_shift_of,
            k_shift_apply, k_rates, k_correction, k_wrap, k_bounds, k_kdk, k_verlet, k_copy, k_reflect, k_sponge,
            k_gauges)
 PAIR_KERNELS = ("k_rates",)
 # the kernels whose neighbour windows wrap in a periodic domain
-WINDOW_KERNELS = ("k_wall_pressure", "k_shepard", "k_shift_of", "k_rates",
+WINDOW_KERNELS = ("k_wall_pressure", "k_shepard", "k_shift_mark", "k_rates",
                   "k_correction", "k_gauges")
 
 
