@@ -127,16 +127,46 @@ def _scene_config(a, pair_pass, sets=()):
                       **{"resolution.dp": a.dp, "run.progress_every": 0.0})
 
 
-def time_steps(sim, steps: int) -> float:
+STAGES = ("sort", "before the pair pass", "pair pass", "rest")
+
+
+def time_steps(sim, steps: int, stages=None) -> float:
+    """Wall time of ``steps`` whole steps. ``stages``: a dict that gets each stage's time
+    added (STAGES: the cell list and sort; the filters, shifting, EOS, walls' pressure and
+    correction; the pair pass; the parts, time step and update); on the CPU backend only,
+    where a stage's clock is not a device's queue."""
     t0 = time.perf_counter()
-    for _ in range(steps):
-        sim.sort()
-        euler = sim.advance()
-        sim.integrate(euler)
+    if stages is None:
+        for _ in range(steps):
+            sim.sort()
+            euler = sim.advance()
+            sim.integrate(euler)
+    else:
+        forces0 = sim.timing["forces"]
+        ts = [0.0, 0.0, 0.0]
+        for _ in range(steps):
+            a = time.perf_counter()
+            sim.sort()
+            b = time.perf_counter()
+            euler = sim.advance()
+            c = time.perf_counter()
+            sim.integrate(euler)
+            ts[0] += b - a
+            ts[1] += c - b
+            ts[2] += time.perf_counter() - c
+        pair = sim.timing["forces"] - forces0
+        for k, v in zip(STAGES, (ts[0], ts[1], pair, ts[2] - pair)):
+            stages.setdefault(k, []).append(v)
     sync = getattr(sim, "synchronize", None)
     if sync is not None:   # the cuda backend: wait for the device's last kernels
         sync()
     return time.perf_counter() - t0
+
+
+def stage_line(name: str, stages: dict, steps: int) -> str:
+    """Each stage's median time a step [ms] (time_steps' ``stages``)."""
+    return f"#   {name}: " + ", ".join(
+        f"{k} {1e3 * statistics.median(stages[k]) / steps:.2f}" for k in STAGES) + " ms a step"
 
 
 def simulation_class(backend: str):
@@ -257,13 +287,16 @@ def main(a) -> int:
                                else tank_config(n, a.h_over_dp, pair_pass="gather"))
             time_steps(sim_g, 5)
         walls, refs, gath, sch = [], [], [], []
+        # with --scheme on the CPU, each stage's time too (both runs' stages)
+        staged = sim_s is not None and sim.backend == "cpu"
+        st, st_s = ({}, {}) if staged else (None, None)
         for _ in range(a.repeats):  # interleaved, so that all see the same machine load
-            walls.append(time_steps(sim, a.steps))
+            walls.append(time_steps(sim, a.steps, st))
             refs.append(time_reference(sim, a.steps))
             if sim_g is not None:
                 gath.append(time_steps(sim_g, a.steps))
             if sim_s is not None:
-                sch.append(time_steps(sim_s, a.steps))
+                sch.append(time_steps(sim_s, a.steps, st_s))
         wall = statistics.median(walls)
         rate = sim.n * a.steps / wall
         ref_rate = sim.n * a.steps / statistics.median(refs)
@@ -290,6 +323,11 @@ def main(a) -> int:
                         "scheme_wall_s_per_simulated_s": s_wall / a.steps / sim_s.dt})
             extra += (f"   {' '.join(schemes)}: {s_wall / wall:.2f} times the step, "
                       f"{s_wall / a.steps / sim_s.dt:.1f} wall s per simulated s")
+            if staged:
+                row.update({"stages_ms_per_step": {
+                    k: 1e3 * statistics.median(st[k]) / a.steps for k in STAGES},
+                    "scheme_stages_ms_per_step": {
+                    k: 1e3 * statistics.median(st_s[k]) / a.steps for k in STAGES}})
             del sim_s
         if a.scene:
             row.update({"scene": a.scene, "dp": a.dp, "h_over_dp": sim.k.h / sim.k.dp,
@@ -301,6 +339,10 @@ def main(a) -> int:
         print(f"{sim.n:>10d} {sim.k.h / sim.k.dp:>6.3f} {threads:>7d} {a.steps:>6d} "
               f"{rate / 1e6:>12.3f} {wall:>8.3f} {mem / sim.n:>15.0f} "
               f"{ref_rate / 1e6:>14.3f} {rate / ref_rate:>6.2f}{extra}", flush=True)
+        if staged:
+            print("# stages (medians):", flush=True)
+            print(stage_line("the scene's scheme", st, a.steps), flush=True)
+            print(stage_line(" ".join(schemes), st_s, a.steps), flush=True)
     if a.json:
         with open(a.json, "w") as fh:
             json.dump(rows, fh, indent=2)

@@ -178,3 +178,45 @@ def test_the_worst_gauge_from_half_a_wavelength_to_3L_against_the_target():
     want = 1 - (1 - 0.01) ** (xs[-3] / L0)     # the farthest counted gauge, the 3L one
     assert r["H_gauge_max_rel_error_05L_3L"] == pytest.approx(want, abs=1.5e-3)
     assert r["H_gauge_max_rel_error_05L_3L"] < 0.05   # the 10 % gauges are left out
+
+
+def _stations(uw_phase_deg, shear):
+    """Two stations of nine probes: a current U = 0.05 + shear z and waves whose u and w
+    have amplitudes 0.06 and 0.05 m/s at every depth, w lagging u by uw_phase_deg."""
+    t = np.arange(0.0, 12.0, 0.025)
+    z = np.round(np.arange(0.03, 0.28, 0.03), 2)
+    ids, px, pz = [], [], []
+    for x in (1.2, 1.5):
+        for zz in z:
+            ids.append(f"s{x:.2f}_z{zz:.2f}")
+            px.append(x)
+            pz.append(zz)
+    pz = np.array(pz)
+    ph = math.radians(uw_phase_deg)
+    u = (0.05 + shear * pz)[None, :] + 0.06 * np.cos(W_ * t)[:, None] + 0 * pz
+    w = 0.05 * np.cos(W_ * t - ph)[:, None] + 0 * pz
+    return xr.Dataset({"u": (("time", "probe"), u), "w": (("time", "probe"), w)},
+                      coords={"time": t, "probe": ids, "probe_x": ("probe", px),
+                              "probe_z": ("probe", pz)})
+
+
+def test_shear_work_is_the_wave_stress_times_the_shear():
+    from sph.analysis.along import shear_work, shear_work_share
+    # a progressive wave, u and w in quadrature, gives the shear nothing
+    for q in shear_work(_stations(90.0, 0.5), T, 2.0, 12.0):
+        assert abs(q["Q_W_m2"]) < 1e-9
+        assert np.allclose(q["U"], 0.05 + 0.5 * np.array(q["z"]), atol=1e-9)
+    # 10 degrees off quadrature: <u'w'> = 0.06 * 0.05 cos(80 deg) / 2 at every depth
+    rows = shear_work(_stations(80.0, 0.5), T, 2.0, 12.0)
+    uw = 0.5 * 0.06 * 0.05 * math.cos(math.radians(80.0))
+    want = 1000.0 * uw * 0.5 * (0.27 - 0.03)
+    for q in rows:
+        assert np.allclose(q["uw"], uw, rtol=1e-6)
+        assert q["Q_W_m2"] == pytest.approx(want, rel=1e-6)
+    # no shear, no work, whatever the stress
+    assert all(abs(q["Q_W_m2"]) < 1e-9 for q in shear_work(_stations(80.0, 0.0), T, 2.0, 12.0))
+    # over 0.3 m, against the flux of 2 cm waves in 0.3 m of still water
+    k = theory.wavenumber(W_, D, 0.0)
+    flux = 1000.0 * 9.81 * 0.02 ** 2 / 8 * theory.group_velocity_relative(k, D)
+    assert shear_work_share(rows, 1.0, 2.0, 0.02, T, D) == pytest.approx(0.3 * want / flux,
+                                                                         rel=1e-9)

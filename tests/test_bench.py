@@ -20,6 +20,12 @@ def test_bench_times_a_scheme_beside_the_scene(tmp_path):
     assert len(row["scheme_wall_s_all"]) == 2 and len(row["wall_s_all"]) == 2
     assert math.isfinite(row["scheme_step_ratio"]) and row["scheme_step_ratio"] > 0
     assert row["scheme_wall_s_per_simulated_s"] > 0
+    # each stage's time a step, for both
+    from sph.bench import STAGES
+    for key in ("stages_ms_per_step", "scheme_stages_ms_per_step"):
+        st = row[key]
+        assert list(st) == list(STAGES) and all(v >= 0 for v in st.values())
+        assert st["pair pass"] > 0
 
 
 def test_bench_scheme_needs_a_scene():

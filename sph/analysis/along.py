@@ -267,3 +267,51 @@ def theory_curve(x, stations, H_still, U_still, omega, d, g=9.81):
     r0 = theory.wave_action_ratio(omega, d, U_still, g)
     return np.array([H_still * theory.wave_action_ratio(omega, d, float(np.interp(xi, sx, sU)), g)
                      / r0 for xi in x])
+
+
+def shear_work(ds, T, t0, t1, rho=1000.0, n_harm=2):
+    """The work the waves do on the current's vertical shear, per station (probes named
+    s<x>_z<z>, and the 3L profile u_z<z>), over [t0, t1]: the wave stress
+    <u'w'>(z) = sum_n Re(U_n W_n*) / 2 of the harmonics n = 1..n_harm of u and w (fitted
+    beside a slow quadratic), and Q = rho * int <u'w'> dU/dz dz over the probes' depths
+    [W/m^2], the rate at which the waves give energy to the mean flow (positive: the waves
+    lose it; the shear-production term of the wave energy balance, the part of the
+    exchange with the current that wave action on a depth-uniform current leaves out)."""
+    omega = 2 * math.pi / T
+    t = ds["time"].values
+    m = (t >= t0) & (t <= t1)
+    ids = list(map(str, ds["probe"].values))
+    px = ds["probe_x"].values
+    pz = ds["probe_z"].values
+    groups = {}
+    for i, pid in enumerate(ids):
+        if STATION.match(pid) or pid.startswith("u_z"):
+            groups.setdefault(round(float(px[i]), 6), []).append(i)
+    u = ds["u"].values[m]
+    w = ds["w"].values[m]
+    tm = t[m]
+    rows = []
+    for x, cols in sorted(groups.items()):
+        cols = sorted(cols, key=lambda i: pz[i])
+        z = pz[cols]
+        U = np.empty(len(cols))
+        uw = np.empty(len(cols))
+        for a, c in enumerate(cols):
+            U[a], Bu = harmonic_fit(tm, u[:, c], omega, n_harm=n_harm, slow_degree=2)
+            _, Bw = harmonic_fit(tm, w[:, c], omega, n_harm=n_harm, slow_degree=2)
+            uw[a] = 0.5 * float(np.sum((Bu * np.conj(Bw)).real))
+        dU = np.gradient(U, z)
+        rows.append({"x": x, "z": z.tolist(), "U": U.tolist(), "uw": uw.tolist(),
+                     "Q_W_m2": float(rho * np.trapezoid(uw * dU, z))})
+    return rows
+
+
+def shear_work_share(rows, x_a, x_b, H, T, d, rho=1000.0, g=9.81):
+    """The work of ``shear_work`` over x_a <= x <= x_b (trapezoid over the stations there)
+    as a share of the energy flux of linear waves of height H in still water of depth d."""
+    xs = np.array([r["x"] for r in rows])
+    q = np.array([r["Q_W_m2"] for r in rows])
+    s = (xs >= x_a) & (xs <= x_b)
+    k = theory.wavenumber(2 * math.pi / T, d, 0.0, g)
+    flux = rho * g * H * H / 8.0 * theory.group_velocity_relative(k, d, g)
+    return float(np.trapezoid(q[s], xs[s]) / flux)
