@@ -54,21 +54,26 @@ def cosh_weighted_mean(z, u, k):
     return float(np.sum(w * u[ok]) / np.sum(w))
 
 
-def station_currents(ds, t0, t1, k):
-    """Per station (probes named s<x>_z<z>, and the 3L profile u_z<z>): x, the depth mean and
-    the cosh 2kz-weighted mean of the time-mean u over [t0, t1]."""
-    t = ds["time"].values
-    m = (t >= t0) & (t <= t1)
-    ids = list(map(str, ds["probe"].values))
+def stations(ds):
+    """The profile stations (probes named s<x>_z<z>, and the 3L profile u_z<z>): (x, the
+    probes' columns from the bed up), by x."""
     px = ds["probe_x"].values
     pz = ds["probe_z"].values
     groups = {}
-    for i, pid in enumerate(ids):
+    for i, pid in enumerate(map(str, ds["probe"].values)):
         if STATION.match(pid) or pid.startswith("u_z"):
             groups.setdefault(round(float(px[i]), 6), []).append(i)
+    return [(x, sorted(cols, key=lambda i: pz[i])) for x, cols in sorted(groups.items())]
+
+
+def station_currents(ds, t0, t1, k):
+    """Per station (``stations``): x, the depth mean and the cosh 2kz-weighted mean of the
+    time-mean u over [t0, t1]."""
+    t = ds["time"].values
+    m = (t >= t0) & (t <= t1)
+    pz = ds["probe_z"].values
     rows = []
-    for x, cols in sorted(groups.items()):
-        cols = sorted(cols, key=lambda i: pz[i])
+    for x, cols in stations(ds):
         u = np.nanmean(ds["u"].values[m][:, cols], axis=0)
         rows.append({"x": x, "z": pz[cols].tolist(), "u": u.tolist(),
                      "U_depth_mean": float(np.nanmean(u)),
@@ -270,8 +275,8 @@ def theory_curve(x, stations, H_still, U_still, omega, d, g=9.81):
 
 
 def shear_work(ds, T, t0, t1, rho=1000.0, n_harm=2):
-    """The work the waves do on the current's vertical shear, per station (probes named
-    s<x>_z<z>, and the 3L profile u_z<z>), over [t0, t1]: the wave stress
+    """The work the waves do on the current's vertical shear, per station (``stations``),
+    over [t0, t1]: the wave stress
     <u'w'>(z) = sum_n Re(U_n W_n*) / 2 of the harmonics n = 1..n_harm of u and w (fitted
     beside a slow quadratic), and Q = rho * int <u'w'> dU/dz dz over the probes' depths
     [W/m^2], the rate at which the waves give energy to the mean flow (positive: the waves
@@ -280,19 +285,12 @@ def shear_work(ds, T, t0, t1, rho=1000.0, n_harm=2):
     omega = 2 * math.pi / T
     t = ds["time"].values
     m = (t >= t0) & (t <= t1)
-    ids = list(map(str, ds["probe"].values))
-    px = ds["probe_x"].values
     pz = ds["probe_z"].values
-    groups = {}
-    for i, pid in enumerate(ids):
-        if STATION.match(pid) or pid.startswith("u_z"):
-            groups.setdefault(round(float(px[i]), 6), []).append(i)
     u = ds["u"].values[m]
     w = ds["w"].values[m]
     tm = t[m]
     rows = []
-    for x, cols in sorted(groups.items()):
-        cols = sorted(cols, key=lambda i: pz[i])
+    for x, cols in stations(ds):
         z = pz[cols]
         U = np.empty(len(cols))
         uw = np.empty(len(cols))
