@@ -45,6 +45,10 @@ SCHEMA = Dict({
                             "the normal part taken out near the free surface, u and rho "
                             "carried by a Taylor step (0: off; Lind et al. 2012; "
                             "docs/method.md, particle shifting)"),
+        "shifting_every": Num(1, 1, 100, integer=True,
+                              doc="shift every N steps, by N steps' shift (its cap too); the "
+                                  "pair pass takes shifting's sums only in the step before "
+                                  "a shift (docs/method.md, particle shifting)"),
         "wall_reflection": Bool(True,
                                 doc="mirror a fluid particle that crossed a fixed wall's "
                                     "innermost layer back inside (counted in "

@@ -129,6 +129,7 @@ class Simulation:
         self._paddle_prev = (0.0, 0.0)
         # physics.shifting: particle shifting each step (core/shifting.py)
         self.shifting = float(ph["shifting"])
+        self.shifting_every = int(ph["shifting_every"])
         self._shift_sums = np.zeros((n, 9)) if self.shifting > 0 else None
         self._shift = np.zeros((n, 2)) if self.shifting > 0 else None
         # physics.gradient_correction and physics.hydrostatic_split: the correction pass's
@@ -228,8 +229,18 @@ class Simulation:
         self.pid, self._pid2 = self._pid2, self.pid
         gather_int(self.cell, self.perm, self._cell2)
         self.cell, self._cell2 = self._cell2, self.cell
-        if self._shift_sums is not None:   # the last pair pass's sums, for this step's shift
+        if self._shift_sums is not None and self.shift_due():
+            # the last pair pass's sums, for this step's shift
             self._shift_sums = np.take(self._shift_sums, self.perm, axis=0)
+
+    def shift_due(self):
+        """Whether this step shifts (physics.shifting_every), with the sums of the last
+        step's pair pass."""
+        return self.shifting > 0 and self.step > 0 and self.step % self.shifting_every == 0
+
+    def sums_due(self):
+        """Whether this step's pair pass takes shifting's sums: the next step shifts."""
+        return self.shifting > 0 and (self.step + 1) % self.shifting_every == 0
 
     def eos(self):
         equation_of_state(self.S[4], self.k.rho0, self.k.c0, self.gz, self.p, self.cs, self.pr,
@@ -257,7 +268,7 @@ class Simulation:
         g, k, S = self.grid, self.k, self.S
         xsu, xsw = (self.xs[0], self.xs[1]) if self.xsph_continuity else (None, None)
         corr = getattr(self, "_corr", None)
-        ss = self._shift_sums
+        ss = self._shift_sums if self.sums_due() else None
         fam = family_for(getattr(self, "precision", "float64"), corr is not None,
                          bool(getattr(self, "period", 0.0)), ss is not None)
         gc, rho_g = (self.gc, self.rho_g) if corr is not None else (0, 0.0)
@@ -298,7 +309,7 @@ class Simulation:
                 self.relax_packing(self._packing_dt)
                 self._packing_dt = 0.0
                 euler = True
-        if self.shifting > 0 and self.step > 0:
+        if self.shift_due():
             self.shift()
         if self.shepard_every and self.step > 0 and self.step % self.shepard_every == 0:
             self.shepard()
@@ -356,7 +367,8 @@ class Simulation:
         the sums the last pair pass took (at the positions before the last drift)."""
         S, g, k = self.S, self.grid, self.k
         self.loops.apply_shift(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], self.kind, self.cell,
-                    g.cell_start, g.nx, g.nz, g.period, k.h, k.dp, self.shifting, self._shift_sums,
+                    g.cell_start, g.nx, g.nz, g.period, k.h, k.dp * self.shifting_every,
+                    self.shifting * self.shifting_every, self._shift_sums,
                     self._shift)
 
     def relax_packing(self, elapsed):
@@ -580,6 +592,8 @@ def load_checkpoint(path: Path):
     if not hasattr(sim, "shifting"):  # written before physics.shifting (off)
         sim.shifting = 0.0
         sim._shift_sums = sim._shift = None
+    if not hasattr(sim, "shifting_every"):  # written before physics.shifting_every (1)
+        sim.shifting_every = 1
     return sim, d["recorder"]
 
 

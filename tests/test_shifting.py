@@ -123,3 +123,49 @@ def test_the_shift_takes_the_normal_out_exactly_within_2h_of_the_surface_layer()
     assert np.abs(sn[s]).max() > 1e-3 * np.abs(want[fl]).max()
     np.testing.assert_allclose(sim._shift, want, rtol=0, atol=1e-12 * np.abs(want).max())
     np.testing.assert_allclose(T[0] - x, sim._shift[:, 0], rtol=0, atol=1e-15)
+
+
+def test_shifting_every_n_steps_shifts_n_steps_worth_on_the_steps_due():
+    """physics.shifting_every = N: the shift runs on steps N, 2N, ..., with the sums of the
+    pair pass of the step before, and moves each particle N times the shift of one step
+    (its cap too); the other steps' pair passes take no sums."""
+    import sph.solver
+    one = _sim("fluid.jitter=0.2", "physics.shifting=0.05")
+    four = _sim("fluid.jitter=0.2", "physics.shifting=0.05", "physics.shifting_every=4")
+    for s in (one, four):   # the same sums, from one pair pass on the same state
+        s.eos()
+        s.step = 3
+        s.rates()
+        s.step = 4
+        assert s.shift_due()
+    assert np.array_equal(one._shift_sums, four._shift_sums)
+    one.shift()
+    four.shift()
+    np.testing.assert_allclose(four._shift, 4 * one._shift, rtol=1e-12, atol=1e-18)
+    assert np.abs(one._shift).max() > 0
+    # over whole steps: the shift on every fourth step only, the sums in the step before
+    sim = _sim("fluid.jitter=0.2", "physics.shifting=0.05", "physics.shifting_every=4")
+    shifted, summed = [], []
+    sim.shift = lambda: shifted.append(sim.step)
+    old = sph.solver.family_for
+
+    def spy(*a):
+        if a[3]:   # the build whose pair pass takes shifting's sums
+            summed.append(sim.step)
+        return old(*a)
+    sph.solver.family_for = spy
+    try:
+        for _ in range(13):
+            sim.sort()
+            e = sim.advance()
+            sim.integrate(e)
+    finally:
+        sph.solver.family_for = old
+    assert shifted == [4, 8, 12] and summed == [3, 7, 11]
+
+
+@pytest.mark.parametrize("value", ["0", "101", "2.5"])
+def test_shifting_every_out_of_range_is_refused(value):
+    from sph.config import ConfigError
+    with pytest.raises(ConfigError, match="shifting_every"):
+        load_scene(SCENE, ["physics.shifting=0.05", f"physics.shifting_every={value}"])

@@ -681,7 +681,8 @@ def shift_mark_at(j, x, z, cell, cell_start, nx, nz, period, h, sums, shift):
 
 def shift_of_at(i, kind, h, dp, a, sums, shift):
     """The shift of fluid particle i, its component along grad C taken out where it is
-    marked near the surface (shift_mark_at, after shift[:, 0] = 0)."""
+    marked near the surface (shift_mark_at, after shift[:, 0] = 0). A shift made every N
+    steps takes N A for ``a`` and N dp for ``dp`` (the cap)."""
     surface = shift[i, 0] != 0.0
     shift[i, 0] = 0.0
     shift[i, 1] = 0.0

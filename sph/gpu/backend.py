@@ -134,8 +134,10 @@ class CudaSimulation(Simulation):
             self.cpu_loops = self.__dict__["loops"]
         periodic = bool(self.period)
         self.fam = _family("float64", False, periodic)
-        self.fam_pairs = _family(self.precision, self.__dict__.get("_corr") is not None,
-                                 periodic, self.shifting > 0)
+        corrected = self.__dict__.get("_corr") is not None
+        self.fam_pairs = _family(self.precision, corrected, periodic, self.shifting > 0)
+        # the pass without shifting's sums, for the steps that take none (shifting_every)
+        self.fam_pairs_plain = _family(self.precision, corrected, periodic, False)
         self.loops = DeviceLoops(self.fam)
         self.to_device()
 
@@ -192,6 +194,7 @@ class CudaSimulation(Simulation):
             self.d_shift = cuda.to_device(self._shift)
         else:
             self.d_shift_sums = cuda.to_device(np.zeros((1, 9)))
+        self.d_no_shift_sums = cuda.to_device(np.zeros((1, 9)))
 
     def to_host(self):
         """Copy the device state into the host arrays (a checkpoint pickles those)."""
@@ -256,7 +259,7 @@ class CudaSimulation(Simulation):
         self.d_pid, self.d_pid2 = self.d_pid2, self.d_pid
         f.k_gather_int[bn, K.BLOCK](self.d_cell, self.d_perm, self.d_cell2)
         self.d_cell, self.d_cell2 = self.d_cell2, self.d_cell
-        if self.shifting > 0:   # the last pair pass's sums, for this step's shift
+        if self.shift_due():   # the last pair pass's sums, for this step's shift
             f.k_gather_particles[bn, K.BLOCK](self.d_shift_sums, self.d_perm,
                                               self.d_shift_sums2)
             self.d_shift_sums, self.d_shift_sums2 = self.d_shift_sums2, self.d_shift_sums
@@ -289,8 +292,9 @@ class CudaSimulation(Simulation):
         f.k_fill[_blocks(2 * self.n), K.BLOCK](flat, 0.0)
         f.k_shift_mark[bn, K.BLOCK](S[0], S[1], self.d_cell, self.d_cell_start, g.nx, g.nz,
                                     g.period, k.h, self.d_shift_sums, self.d_shift)
-        f.k_shift_of[bn, K.BLOCK](self.d_kind, k.h, k.dp, self.shifting, self.d_shift_sums,
-                                  self.d_shift)
+        n_every = self.shifting_every   # one shift for that many steps
+        f.k_shift_of[bn, K.BLOCK](self.d_kind, k.h, k.dp * n_every, self.shifting * n_every,
+                                  self.d_shift_sums, self.d_shift)
         f.k_shift_apply[bn, K.BLOCK](S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7],
                                      self.d_shift_sums, self.d_shift)
 
@@ -299,12 +303,14 @@ class CudaSimulation(Simulation):
 
     def rates(self):
         g, k, S = self.grid, self.k, self.d_S
-        self.fam_pairs.k_rates[_blocks(self.n), K.BLOCK](
+        sums = self.sums_due()
+        fam = self.fam_pairs if sums else self.fam_pairs_plain
+        fam.k_rates[_blocks(self.n), K.BLOCK](
             S[0], S[1], S[2], S[3], S[4], self.d_pr, self.d_cs, self.d_irho, self.d_hq,
             self.d_kind, self.d_cell, self.d_cell_start, g.nx, g.nz, g.period, k.h, k.mass, k.alpha,
             self.alpha_wall, k.eps, self.alpha_d, self.delta, k.c0, self.d_xs[0],
             self.d_xs[1], self.d_corr, self.gc, self.rho_g, self.d_ax, self.d_az, self.d_drho,
-            self.d_xu, self.d_xw, self.d_mu, self.d_shift_sums)
+            self.d_xu, self.d_xw, self.d_mu, self.d_shift_sums if sums else self.d_no_shift_sums)
 
     def correct(self):
         g, k, S = self.grid, self.k, self.d_S
