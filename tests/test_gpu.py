@@ -99,6 +99,9 @@ def _simulate(scene, dp, steps, *sets):
      ["tank.length=0.6", "probes.gauges=[]", "probes.points=[]"]),
     ("config/scenes/wave_alone.yaml", 0.023, 2,
      ["physics.wall_boundary=extrapolated", "physics.shifting=0.05"]),
+    # a shift every second step: the pair pass without the sums, then with, then the shift
+    ("config/scenes/wave_alone.yaml", 0.023, 3,
+     ["physics.shifting=0.05", "physics.shifting_every=2"]),
     # periodic in x, disordered, the reverse correction and the hydrostatic split
     ("config/scenes/standing_wave.yaml", 0.0345, 3,
      ["tank.length=0.69", "parts.standing_wave.wavelength=0.69", "tank.periodic=true",
