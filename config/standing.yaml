@@ -2,7 +2,7 @@
 # standing wave in a basin periodic in x, one wavelength long, with no side walls, its start
 # disordered by +- 0.2 dp as the tank's particles are. Each scheme at its spacings (the
 # decay's order in dp: the scene's at 0.02, 0.01, 0.005 m, shifting and the correction with
-# shifting at 0.02 and 0.01 m), on the ordered start as the check for growth, and the
+# shifting at 0.02 and 0.01 m, shifting every 4 steps at both), on the ordered start as the check for growth, and the
 # hydrostatic residue's test: the depth at a fixed wavelength and the amplitude
 # (docs/notes/standing-wave-decay.md).
 # `snakemake --cores 2 publish --configfile config/standing.yaml`
@@ -23,6 +23,8 @@ scenes:
   standing_split_d06_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'hydrostatic split, shifting', term: depth 0.6 m, set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, physics.hydrostatic_split=true, fluid.depth=0.6, tank.height=1.2]}
   standing_split_d10_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'hydrostatic split, shifting', term: depth 1.0 m, set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, physics.hydrostatic_split=true, fluid.depth=1.0, tank.height=1.2]}
   standing_shift: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: 'shifting', set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05]}
+  standing_shift4_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'shifting every 4 steps', set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, physics.shifting_every=4]}
+  standing_shift4: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: 'shifting every 4 steps', set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, physics.shifting_every=4]}
   standing_gc: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: 'correction θ = 0.5, shifting', set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, physics.gradient_correction=0.5]}
   standing_gc_ordered: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: 'correction θ = 0.5, shifting', term: ordered start, set: [tank.periodic=true, physics.shifting=0.05, physics.gradient_correction=0.5]}
   standing_dp0005: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.005, set: [tank.periodic=true, fluid.jitter=0.2]}
