@@ -86,11 +86,7 @@ def backend_class(backend: str, cfg: dict):
         require()
     except BackendError as e:
         raise ConfigError(str(e)) from None
-    from .gpu.backend import UNSUPPORTED, CudaSimulation, unsupported
-    bad = unsupported(cfg)
-    if bad:
-        raise ConfigError("--backend cuda does not run " + ", ".join(
-            f"{k} ({UNSUPPORTED[k]})" for k in bad) + ": run this scene with --backend cpu")
+    from .gpu.backend import CudaSimulation
     return CudaSimulation
 
 

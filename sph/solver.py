@@ -30,8 +30,8 @@ from . import probes as pr
 from .core import kinds
 from .core.integrator import kdk_step, reflect_at_walls, verlet_step
 from .core.kernel import alpha_d
+from .core.physics import PACKING_ROWS
 from .core.neighbours import CELLS_PER_SUPPORT, Grid, compute_cells, counting_sort, gather_int, gather_rows
-from .core.packing import concentration, interior_flags
 from .core.rates import column_chunks, equation_of_state, family_for, step_bounds
 from .parts import build_parts
 from .scene import Particles, build_fluid, build_tank, constants, domain_box
@@ -386,39 +386,43 @@ class Simulation:
         1 + (mean C of its row in its bin - mean C of its row over the tank) elapsed /
         packing_surface_tau, for bins holding at least 8 particles of the row. Only the
         along-tank trend of C is taken out there, not the particle-to-particle scatter."""
-        S, g, k, sh = self.S, self.grid, self.k, self._conc
-        concentration(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz, g.period, k.h,
-                      k.mass, self.alpha_d, sh)
-        interior_flags(S[0], S[1], self.kind, self.cell, g.cell_start, g.nx, g.nz, g.period, k.h, sh,
-                       self.packing_surface_c, self._flag)
-        sel = self._flag == 1
-        fac = np.ones(self.n)
-        if self.packing_tau > 0 and sel.any():
-            c = sh[sel]
-            fac[sel] = 1.0 + (c - c.mean()) * min(1.0, elapsed / self.packing_tau)
-        if self.packing_surface_tau > 0:
-            top = np.where((self.kind == kinds.FLUID) & ~sel)[0]
-            if top.size:
-                x, z, c = S[0][top], S[1][top], sh[top]
-                col = np.clip(np.floor((x - g.x0) / g.s).astype(np.int64), 0, g.nx - 1)
-                ztop = np.full(g.nx, -np.inf)
-                np.maximum.at(ztop, col, z)
-                band = np.minimum(np.floor((ztop[col] - z) / k.dp + 0.5).astype(np.int64), 15)
-                xb = np.maximum(np.floor((x - g.x0) / self.packing_surface_bin).astype(np.int64), 0)
-                nb = int(xb.max()) + 1
-                key = xb * 16 + band
-                cnt = np.bincount(key, minlength=nb * 16).astype(float)
-                sm = np.bincount(key, weights=c, minlength=nb * 16)
-                bc = np.bincount(band, minlength=16).astype(float)
-                bs = np.bincount(band, weights=c, minlength=16)
-                mean_bin = np.where(cnt >= 8, sm / np.maximum(cnt, 1), np.nan)
-                mean_band = bs / np.maximum(bc, 1)
-                a = mean_bin[key] - mean_band[band]
-                a = np.where(np.isfinite(a), a, 0.0)
-                fac[top] = 1.0 + a * min(1.0, elapsed / self.packing_surface_tau)
-        S[4] *= fac
-        S[7] *= fac  # the kdk half-step density; Verlet's previous one (advance then takes
-        #              an Euler step, which starts from S[4])
+        S, g, k, L = self.S, self.grid, self.k, self.loops
+        c, flag = self._conc, self._flag
+        L.packing_concentration(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx,
+                                g.nz, g.period, k.h, k.mass, self.alpha_d, c)
+        L.packing_interior(S[0], S[1], self.kind, self.cell, g.cell_start, g.nx, g.nz,
+                           g.period, k.h, c, self.packing_surface_c, flag)
+        f_in, f_s, mean_c = self._packing_factors(elapsed, c, flag)
+        width, nbin = self.packing_surface_bin, self.packing_bins()
+        ztop = np.full(g.nx, -np.inf)
+        cnt, sm = np.zeros(nbin * PACKING_ROWS), np.zeros(nbin * PACKING_ROWS)
+        rcnt, rsm = np.zeros(PACKING_ROWS), np.zeros(PACKING_ROWS)
+        if f_s > 0:
+            L.packing_surface_sums(S[0], S[1], self.kind, c, flag, g.x0, g.s, g.nx, k.dp, width,
+                                   nbin, ztop, cnt, sm, rcnt, rsm)
+        L.packing_apply(S[0], S[1], S[4], S[7], self.kind, c, flag, g.x0, g.s, g.nx, k.dp,
+                        width, nbin, ztop, cnt, sm, rcnt, rsm, mean_c, f_in, f_s)
+        # S[7]: the kdk half-step density; Verlet's previous one (advance then takes an Euler
+        # step, which starts from S[4])
+
+    def packing_bins(self):
+        """The near-surface relaxation's x bins: enough for the whole grid."""
+        g = self.grid
+        return int(g.nx * g.s / self.packing_surface_bin) + 2
+
+    def _packing_factors(self, elapsed, c, flag):
+        """(f_in, f_s, mean C of the interior fluid): the fractions of the way the interior
+        and the near-surface packing relax this time (0 where off, or with no interior
+        fluid)."""
+        f_in = mean_c = 0.0
+        if self.packing_tau > 0:
+            sel = flag == 1
+            if sel.any():
+                mean_c = float(c[sel].mean())
+                f_in = min(1.0, elapsed / self.packing_tau)
+        f_s = min(1.0, elapsed / self.packing_surface_tau) if self.packing_surface_tau > 0 \
+            else 0.0
+        return f_in, f_s, mean_c
 
     def integrate(self, euler):
         """Stages 5-7: parts' hooks, rates, time step, update. Returns dt."""

@@ -274,17 +274,17 @@ def test_buffer_pressure_follows_the_fluid_above_its_opening(mode):
 
 
 def test_hooks_visit_exactly_the_buffers_and_the_fluid_under_the_bed():
-    """The current's hooks touch only what _collect lists: every buffer particle and every
-    fluid particle below z = 0, nothing else. A predicate that missed a kind would leave
-    buffers unmoved or fluid unrecycled; one that took more would only cost time."""
-    from sph.parts.current import _collect
+    """The current's hooks touch only what current_collect lists: every buffer particle
+    and every fluid particle below z = 0, nothing else. A predicate that missed a kind would
+    leave buffers unmoved or fluid unrecycled; one that took more would only cost time."""
+    from sph.core.cpu import F64
     rng = np.random.default_rng(3)
     n = 5000
     kind = rng.choice([kinds.FLUID, kinds.WALL, kinds.PADDLE, kinds.BUFFER_IN,
                        kinds.BUFFER_OUT, kinds.WALL_IMPOSED], n).astype(np.int32)
     z = rng.uniform(-0.2, 0.3, n)
     idx = np.full(n, -1, np.int64)
-    m = _collect(kind, z, kinds.BUFFER_IN, kinds.BUFFER_OUT, kinds.FLUID, idx)
+    m = F64.current_collect(kind, z, idx)
     want = np.nonzero((kind == kinds.BUFFER_IN) | (kind == kinds.BUFFER_OUT)
                       | ((kind == kinds.FLUID) & (z < 0.0)))[0]
     assert m == want.size

@@ -102,6 +102,9 @@ def _simulate(scene, dp, steps, *sets):
     # a shift every second step: the pair pass without the sums, then with, then the shift
     ("config/scenes/wave_alone.yaml", 0.023, 3,
      ["physics.shifting=0.05", "physics.shifting_every=2"]),
+    # the current generator (recycling, buffers) and the packing relaxation every step
+    ("config/scenes/current_alone.yaml", 0.04, 3,
+     ["parts.current.ramp_time=0.01", "physics.packing_every=1"]),
     # periodic in x, disordered, the reverse correction and the hydrostatic split
     ("config/scenes/standing_wave.yaml", 0.0345, 3,
      ["tank.length=0.69", "parts.standing_wave.wavelength=0.69", "tank.periodic=true",
@@ -152,10 +155,71 @@ def test_backend_cuda_without_a_device_is_refused_before_any_output(tmp_path):
                                                  simulator=False)
 
 
+HOOKS_CHECK = r"""
+import json
+import numpy as np
+from numba import cuda
+from sph.core import kinds
+from sph.core.cpu import F64
+from sph.gpu import kernels as K
+from sph.gpu.backend import DeviceLoops
+rng = np.random.default_rng(5)
+n = 4000
+kind = rng.choice([kinds.FLUID, kinds.FLUID, kinds.WALL, kinds.BUFFER_IN, kinds.BUFFER_OUT,
+                   kinds.WALL_IMPOSED], n).astype(np.int32)
+S = rng.uniform(-1.0, 1.0, (8, n))
+S[0] = rng.uniform(0.0, 2.0, n)
+S[1] = rng.uniform(-0.25, 0.35, n)
+S[4] = S[7] = rng.uniform(990.0, 1010.0, n)
+box = (0.3, 0.7, 1.2, 1.6, -0.2, 0.9)        # inlet, outlet, the buffers' bottom, the shift
+hyd = (0.3, 1000.0, 9.81, 1.6e5)               # depth, rho0, g, B
+vel = (0.05, 0.07, 0.05, -0.07)
+bins = (0.2, 0.04, 20)                          # the bins' lo, width, count
+dep = rng.uniform(-0.5, 0.5, bins[2])
+def hooks(loops, S, kind, idx, counts, acc, cnt, to_dev):
+    m = loops.current_collect(kind, S[1], idx)
+    loops.current_impose(idx, m, *S, kind, *vel, 0.01, *hyd)
+    loops.current_transitions(idx, m, S[0], S[1], S[4], S[7], kind, *box, *hyd, counts)
+    loops.current_lid(S[1], S[3], S[6], kind, 0.27)
+    loops.current_bed_departure(S[0], S[1], S[4], kind, *bins, 0.05, *hyd, acc, cnt)
+    loops.current_add_departure(S[0], S[1], S[4], S[7], kind, kinds.BUFFER_OUT, *bins, to_dev(dep),
+                                *hyd)
+out = {}
+res = {}
+for name in ("cpu", "cuda"):
+    s, k = S.copy(), kind.copy()
+    counts, acc, cnt = np.zeros(4, np.int64), np.zeros(bins[2]), np.zeros(bins[2])
+    if name == "cpu":
+        hooks(F64, s, k, np.empty(n, np.int64), counts, acc, cnt, lambda a: a)
+    else:
+        ds, dk = cuda.to_device(s), cuda.to_device(k)
+        hooks(DeviceLoops(K.build("float64")), ds, dk, None, counts, acc, cnt, lambda a: a)
+        s, k = ds.copy_to_host(), dk.copy_to_host()
+    res[name] = (s, k, counts, acc, cnt)
+(s0, k0, c0, a0, n0), (s1, k1, c1, a1, n1) = res["cpu"], res["cuda"]
+out["counts"] = [c0.tolist(), c1.tolist()]
+out["kind_equal"] = bool(np.array_equal(k0, k1))
+out["state"] = float(np.max(np.abs(s0 - s1)))
+out["bins"] = float(max(np.max(np.abs(a0 - a1)), np.max(np.abs(n0 - n1))))
+out["changed"] = int(np.count_nonzero(k0 != kind))
+print("RESULT " + json.dumps(out))
+"""
+
+
 @needs_cuda
-def test_a_scene_the_cuda_backend_does_not_run_is_refused_naming_the_key(tmp_path):
-    assert "parts.current" in _refused_cuda_run(tmp_path, "config/scenes/current_alone.yaml",
-                                                simulator=True)
+def test_the_current_generators_hooks_on_the_device_are_the_cpus():
+    """The current's recycling, kind changes, buffer motion, lid and buffer pressure on the
+    device (every particle a thread) against the CPU's loops (the listed indices), on
+    particles scattered across both openings: every transition happens, and the two agree
+    to the last bit (the bins' atomic sums to rounding)."""
+    res = _run(HOOKS_CHECK, {"NUMBA_ENABLE_CUDASIM": "1"})
+    assert res.returncode == 0, res.stdout + res.stderr
+    r = json.loads([ln for ln in res.stdout.splitlines() if ln.startswith("RESULT ")][-1][7:])
+    cpu, dev = r["counts"]
+    assert cpu == dev and min(cpu) > 10, r    # released, absorbed, recycled, pushed back
+    assert r["kind_equal"] and r["changed"] > 100, r
+    assert r["state"] == 0.0, r
+    assert r["bins"] < 1e-9, r
 
 
 def test_the_cpu_engine_hash_leaves_the_cuda_backend_out(tmp_path):

@@ -37,15 +37,8 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
                       h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
                       corr, gc, rho_g, ax, az, drho, xu, xw, mu_max, ss, chunks, acc):
     n = x.shape[0]
-    hf = F(h)  # noqa: F821
-    h2 = h * h
-    r2max = 4.0 * h2
-    eta2 = F(0.01 * h2)  # noqa: F821
-    inv_h = F(1.0 / h)  # noqa: F821
-    adf = F(alpha_d)  # noqa: F821
-    af = F(alpha)  # noqa: F821
-    awf = F(alpha_wall)  # noqa: F821
-    dd = 2.0 * delta * h * c0
+    hf, r2max, eta2, inv_h, adf, af, awf, dd = pair_constants(h, alpha_d, alpha, alpha_wall,  # noqa: F821
+                                                               delta, c0)
     xsph = eps != 0.0   # with eps = 0 the XSPH sums are zero: skip them
     # corr is read only when not plain; a build without CORRECTED compiles the plain terms
     plain = not CORRECTED or (gc == 0 and rho_g == 0.0)  # noqa: F821
@@ -80,20 +73,8 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
                         fi = ki == FLUID  # noqa: F821
                         mi = is_moving(ki)  # noqa: F821
                         wi = ki == WALL or ki == PADDLE  # noqa: F821
-                        xi = x[i]
-                        zi = z[i]
-                        ui = u[i]
-                        wvi = w[i]
-                        uci = ui
-                        wci = wvi
-                        if xsu is not None:
-                            uci += xsu[i]
-                            wci += xsw[i]
-                        rhoi = rho[i]
-                        rhoif = F(rhoi)  # noqa: F821
-                        pri = F(pr[i])  # noqa: F821
-                        ci = F(cs[i])  # noqa: F821
-                        hqi = F(hq[i])  # noqa: F821
+                        xi, zi, ui, wvi, uci, wci, rhoi, rhoif, pri, ci, hqi = receiver(  # noqa: F821
+                            i, x, z, u, w, rho, pr, cs, hq, xsu, xsw)
                         iri = F(irho[i])  # noqa: F821
                         sax = 0.0
                         saz = 0.0
@@ -376,12 +357,111 @@ def sample_points(px, pz, x, z, u, w, p, rho, kind, cell_start, x0, z0, inv_s, n
                  h, mass, alpha_d, out_u, out_w, out_p)
 
 
+def packing_concentration(x, z, rho, kind, cell, cell_start, nx, nz, period, h, mass, alpha_d,
+                          c):
+    for i in prange(x.shape[0]):
+        concentration_at(i, x, z, rho, kind, cell, cell_start, nx, nz, period, h, mass,  # noqa: F821
+                         alpha_d, c)
+
+
+def packing_interior(x, z, kind, cell, cell_start, nx, nz, period, h, c, c_surface, flag):
+    for i in prange(x.shape[0]):
+        interior_flag_at(i, x, z, kind, cell, cell_start, nx, nz, period, h, c, c_surface,  # noqa: F821
+                         flag)
+
+
+def packing_surface_sums(x, z, kind, c, flag, x0, s, nx, dp, width, nbin, ztop, cnt, sm, rcnt,
+                         rsm):
+    """The near-surface fluid's top of each column (``ztop``, from -inf), then its count
+    and sum of C by (bin, row) key and by row, in the order of the particles."""
+    n = x.shape[0]
+    for i in range(n):
+        if kind[i] == FLUID and flag[i] == 0:  # noqa: F821
+            col = surface_column(x[i], x0, s, nx)  # noqa: F821
+            if z[i] > ztop[col]:
+                ztop[col] = z[i]
+    for i in range(n):
+        if kind[i] == FLUID and flag[i] == 0:  # noqa: F821
+            key, row = surface_key(x[i], z[i], ztop[surface_column(x[i], x0, s, nx)], x0, dp,  # noqa: F821
+                                   width, nbin)
+            cnt[key] += 1.0
+            sm[key] += c[i]
+            rcnt[row] += 1.0
+            rsm[row] += c[i]
+
+
+def packing_apply(x, z, rho, rhoh, kind, c, flag, x0, s, nx, dp, width, nbin, ztop, cnt, sm,
+                  rcnt, rsm, mean_c, f_in, f_s):
+    for i in prange(x.shape[0]):
+        packing_apply_at(i, x, z, rho, rhoh, kind, c, flag, x0, s, nx, dp, width, nbin, ztop,  # noqa: F821
+                         cnt, sm, rcnt, rsm, mean_c, f_in, f_s)
+
+
+def current_collect(kind, z, idx):
+    """Indices of the buffer particles and of the fluid below the bed's plane z = 0 into
+    ``idx``; returns how many. The current's hooks then touch these few hundred particles
+    only. A loop over every particle that stores under a condition is what they were
+    before, and Numba vectorises such a loop with masked stores, which run some 300 times
+    slower than a plain loop on the AMD EPYC machine measured here (35 000 particles: 0.46
+    ms a call against 0.03 ms; docs/notes/step-cost.md). This loop stores into ``idx`` at a
+    running count, which keeps it scalar."""
+    m = 0
+    for i in range(kind.shape[0]):
+        k = kind[i]
+        if k == BUFFER_IN or k == BUFFER_OUT or (k == FLUID and z[i] < 0.0):  # noqa: F821
+            idx[m] = i
+            m += 1
+    return m
+
+
+def current_impose(idx, m, x, z, u, w, rho, uh, wh, rhoh, kind, ui, wi, uo, wo, dt, depth,
+                   rho0, g, B):
+    for a in range(m):
+        buffer_impose_at(idx[a], x, z, u, w, rho, uh, wh, rhoh, kind, ui, wi, uo, wo, dt,  # noqa: F821
+                         depth, rho0, g, B)
+
+
+def current_transitions(idx, m, x, z, rho, rhoh, kind, in_a, in_b, out_a, out_b, z_bottom,
+                        shift, depth, rho0, g, B, counts):
+    """counts[c - 1] += 1 for each change c of buffer_transition_at."""
+    for a in range(m):
+        c = buffer_transition_at(idx[a], x, z, rho, rhoh, kind, in_a, in_b, out_a, out_b,  # noqa: F821
+                                 z_bottom, shift, depth, rho0, g, B)
+        if c > 0:
+            counts[c - 1] += 1
+
+
+def current_lid(z, w, wh, kind, z_lid):
+    for i in range(z.shape[0]):
+        lid_at(i, z, w, wh, kind, z_lid)  # noqa: F821
+
+
+def current_bed_departure(x, z, rho, kind, lo, width, nbin, zmax, depth, rho0, g, B, acc, cnt):
+    """Per bin: the sum and count of the fluid's density departure from hydrostatic."""
+    for i in range(x.shape[0]):
+        b = bed_bin(i, x, z, kind, lo, width, nbin, zmax)  # noqa: F821
+        if b >= 0:
+            acc[b] += rho[i] - hydrostatic_rho(z[i], depth, rho0, g, B)  # noqa: F821
+            cnt[b] += 1.0
+
+
+def current_add_departure(x, z, rho, rhoh, kind, k_a, lo, width, nbin, dep, depth, rho0, g, B):
+    for i in range(x.shape[0]):
+        add_departure_at(i, x, z, rho, rhoh, kind, k_a, lo, width, nbin, dep, depth, rho0,  # noqa: F821
+                         g, B)
+
+
 # loops that write one scalar result are serial (a reduction)
-_SERIAL = ("step_bounds",)
+_SERIAL = ("step_bounds", "current_collect", "current_impose", "current_transitions",
+           "current_lid", "current_bed_departure", "current_add_departure",
+           "packing_surface_sums")
 _PAIR_PASS = ("compute_rates", "compute_rates_sym")
 _LOOPS = (equation_of_state, compute_rates, compute_rates_sym, step_bounds, shepard_filter,
           extrapolate_wall_pressure, correction, wrap_periodic, shift_sums, apply_shift, verlet_step, kdk_step,
-          reflect_at_walls, sponge_forces, sample_gauges, sample_points)
+          reflect_at_walls, sponge_forces, sample_gauges, sample_points, current_collect,
+          current_impose, current_transitions, current_lid, current_bed_departure,
+          current_add_departure, packing_concentration, packing_interior,
+          packing_surface_sums, packing_apply)
 
 
 def _inline(fn):

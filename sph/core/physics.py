@@ -226,6 +226,30 @@ def eos_at(i, rho, rho0, c0, gz, p, cs, pr, irho, hq):
     hq[i] = gz / (ci * ci)
 
 
+# ---------------------------------------------------------------- what both pair passes read
+def pair_constants(h, alpha_d, alpha, alpha_wall, delta, c0):
+    """The pair terms' constants: h, (2h)^2, the viscosity's eta^2 = 0.01 h^2, 1/h, the
+    kernel's alpha_d and the viscosities in F; the diffusion's 2 delta h c0 in float64."""
+    h2 = h * h
+    return (F(h), 4.0 * h2, F(0.01 * h2), F(1.0 / h), F(alpha_d), F(alpha), F(alpha_wall),
+            2.0 * delta * h * c0)
+
+
+def receiver(i, x, z, u, w, rho, pr, cs, hq, xsu, xsw):
+    """Particle i as the pair terms read it: x, z, u, w, the velocity the pair terms carry
+    (with the last drift's XSPH velocity where xsph_continuity keeps it), rho in float64 and
+    in F, the pressure term, the sound speed and the diffusion's hydrostatic term in F."""
+    ui = u[i]
+    wi = w[i]
+    uci = ui
+    wci = wi
+    if xsu is not None:
+        uci += xsu[i]
+        wci += xsw[i]
+    rhoi = rho[i]
+    return x[i], z[i], ui, wi, uci, wci, rhoi, F(rhoi), F(pr[i]), F(cs[i]), F(hq[i])
+
+
 # ---------------------------------------------------------------- the gather pass (rates.py)
 def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start, nx, nz, period,
                    h, mass, alpha, alpha_wall, eps, alpha_d, delta, c0, xsu, xsw,
@@ -235,31 +259,12 @@ def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start,
     hydrostatic split; 0 off) on: with both off, any array (the plain pair terms).
     ``ss``: shifting's sums of particle i (:func:`shift_sums_at`'s row), written when it has
     a row a particle (shifting on), in the same pass."""
-    hf = F(h)
-    h2 = h * h
-    r2max = 4.0 * h2
-    eta2 = F(0.01 * h2)
-    inv_h = F(1.0 / h)
-    adf = F(alpha_d)
-    af = F(alpha)
-    awf = F(alpha_wall)
-    dd = 2.0 * delta * h * c0
+    hf, r2max, eta2, inv_h, adf, af, awf, dd = pair_constants(h, alpha_d, alpha, alpha_wall,
+                                                               delta, c0)
     xsph = eps != 0.0
     xa, xb, za, zb = cell_window(cell[i], nx, nz, period)
-    xi = x[i]
-    zi = z[i]
-    ui = u[i]
-    wi = w[i]
-    uci = ui
-    wci = wi
-    if xsu is not None:
-        uci += xsu[i]
-        wci += xsw[i]
-    rhoi = rho[i]
-    rhoif = F(rhoi)
-    pri = F(pr[i])
-    ci = F(cs[i])
-    hqi = F(hq[i])
+    xi, zi, ui, wi, uci, wci, rhoi, rhoif, pri, ci, hqi = receiver(i, x, z, u, w, rho, pr, cs,
+                                                                   hq, xsu, xsw)
     plain = not CORRECTED or (gc == 0 and rho_g == 0.0)
     sax = 0.0
     saz = 0.0
@@ -845,6 +850,181 @@ def sponge_at(i, x, u, w, kind, ax, az, x_s, l_s, alpha_s, u_t):
         mu = alpha_s * (x[i] - x_s) / l_s
         ax[i] -= mu * (u[i] - u_t)
         az[i] -= mu * w[i]
+
+
+# ---------------------------------------------------------------- packing (core/packing.py)
+PACKING_ROWS = 16   # rows below the local top that the near-surface relaxation keeps apart
+
+
+def concentration_at(i, x, z, rho, kind, cell, cell_start, nx, nz, period, h, mass, alpha_d, c):
+    """Kernel sum C = sum_j (m / rho_j) W_ij of a fluid particle, self included (C = 2 for
+    the other kinds, which are never relaxed)."""
+    if kind[i] != FLUID:
+        c[i] = 2.0
+        return
+    c[i] = mass * kernel_sums(i, x, z, rho, cell, cell_start, nx, nz, period, h, alpha_d)[1]
+
+
+def interior_flag_at(i, x, z, kind, cell, cell_start, nx, nz, period, h, c, c_surface, flag):
+    """flag[i] = 1 for a fluid particle with no particle of kernel sum under c_surface
+    within 2h (itself included), else 0."""
+    flag[i] = 0
+    if kind[i] != FLUID or c[i] < c_surface:
+        return
+    r2max = 4.0 * h * h
+    xa, xb, za, zb = cell_window(cell[i], nx, nz, period)
+    for rx in range(xa, xb + 1):
+        col, sh = column_wrap(rx, nx, period)
+        xs = x[i] - sh   # the receiver seen from this column's images
+        j0, j1 = column_slice(cell_start, col, za, zb, nz)
+        for j in range(j0, j1):
+            if c[j] >= c_surface:
+                continue
+            dx = xs - x[j]
+            dz = z[i] - z[j]
+            if dx * dx + dz * dz < r2max:
+                return
+    flag[i] = 1
+
+
+def surface_column(xi, x0, s, nx):
+    """The cell column of x (clipped into the grid)."""
+    col = int(math.floor((xi - x0) / s))
+    if col < 0:
+        col = 0
+    if col > nx - 1:
+        col = nx - 1
+    return col
+
+
+def surface_key(xi, zi, ztop_col, x0, dp, width, nbin):
+    """(key, row) of a near-surface particle: its row below the highest fluid particle of
+    its column (rows dp apart, the last one open below) and its x bin of ``width``; key =
+    bin * PACKING_ROWS + row."""
+    row = int(math.floor((ztop_col - zi) / dp + 0.5))
+    if row > PACKING_ROWS - 1:
+        row = PACKING_ROWS - 1
+    b = int(math.floor((xi - x0) / width))
+    if b < 0:
+        b = 0
+    if b > nbin - 1:
+        b = nbin - 1
+    return b * PACKING_ROWS + row, row
+
+
+def packing_apply_at(i, x, z, rho, rhoh, kind, c, flag, x0, s, nx, dp, width, nbin, ztop,
+                     cnt, sm, rcnt, rsm, mean_c, f_in, f_s):
+    """rho_i (and the half-step density) *= the relaxation's factor: interior fluid 1 + (C_i
+    - mean C) f_in; near-surface fluid 1 + (mean C of its row in its bin - mean C of its
+    row) f_s, where its bin holds at least 8 particles of the row; 1 elsewhere."""
+    fac = 1.0
+    if flag[i] == 1:
+        if f_in > 0.0:
+            fac = 1.0 + (c[i] - mean_c) * f_in
+    elif kind[i] == FLUID and f_s > 0.0:
+        key, row = surface_key(x[i], z[i], ztop[surface_column(x[i], x0, s, nx)], x0, dp,
+                               width, nbin)
+        if cnt[key] >= 8.0:
+            fac = 1.0 + (sm[key] / cnt[key] - rsm[row] / max(rcnt[row], 1.0)) * f_s
+    rho[i] *= fac
+    rhoh[i] *= fac
+
+
+# ---------------------------------------------------------------- current (parts/current.py)
+def hydrostatic_rho(z, depth, rho0, g, B):
+    """Inverse Tait EOS of p = rho0 g (depth - z) (``scene.hydrostatic_density`` without
+    its clip at p >= 0: the buffers lie under water)."""
+    return rho0 * (1.0 + rho0 * g * (depth - z) / B) ** (1.0 / 7.0)
+
+
+def buffer_impose_at(i, x, z, u, w, rho, uh, wh, rhoh, kind, ui, wi, uo, wo, dt, depth,
+                     rho0, g, B):
+    """A buffer particle moves dt with its imposed velocity (inlet ui, wi; outlet uo, wo)
+    and takes the hydrostatic density; any other particle is left alone."""
+    k = kind[i]
+    if k == BUFFER_IN or k == BUFFER_OUT:
+        if k == BUFFER_IN:
+            uu, ww = ui, wi
+        else:
+            uu, ww = uo, wo
+        x[i] += dt * uu
+        z[i] += dt * ww
+        u[i] = uu
+        w[i] = ww
+        uh[i] = uu
+        wh[i] = ww
+        r = hydrostatic_rho(z[i], depth, rho0, g, B)
+        rho[i] = r
+        rhoh[i] = r
+
+
+def buffer_transition_at(i, x, z, rho, rhoh, kind, in_a, in_b, out_a, out_b, z_bottom, shift,
+                         depth, rho0, g, B):
+    """Particle i's change of kind after a step; returns which (0 none, 1 inlet buffer to
+    fluid above the bed, 2 fluid to outlet buffer, 3 outlet recycled to the inlet's
+    bottom by -shift in x, 4 fluid pushed back into the inlet buffer). A fluid particle
+    that becomes a buffer particle takes the hydrostatic density."""
+    k = kind[i]
+    if k == BUFFER_IN:
+        if z[i] > 0.0:
+            kind[i] = FLUID
+            return 1
+        return 0
+    if k == BUFFER_OUT:
+        if z[i] < z_bottom:
+            x[i] -= shift
+            kind[i] = BUFFER_IN
+            return 3
+        return 0
+    if k == FLUID and z[i] < 0.0:
+        code = 0
+        if out_a <= x[i] <= out_b:
+            kind[i] = BUFFER_OUT
+            code = 2
+        elif in_a <= x[i] <= in_b:
+            kind[i] = BUFFER_IN
+            code = 4
+        if code > 0:
+            r = hydrostatic_rho(z[i], depth, rho0, g, B)
+            rho[i] = r
+            rhoh[i] = r
+        return code
+    return 0
+
+
+def lid_at(i, z, w, wh, kind, z_lid):
+    """The rigid lid: fluid above z_lid has no vertical velocity."""
+    if kind[i] == FLUID and z[i] > z_lid:
+        w[i] = 0.0
+        wh[i] = 0.0
+
+
+def bed_bin(i, x, z, kind, lo, width, nbin, zmax):
+    """The bin (of width ``width`` from x = lo) of fluid particle i with 0 < z < zmax, or
+    -1: the bins in which the fluid's departure from hydrostatic is averaged."""
+    if kind[i] == FLUID and z[i] > 0.0 and z[i] < zmax:
+        b = int(math.floor((x[i] - lo) / width))
+        if 0 <= b < nbin:
+            return b
+    return -1
+
+
+def add_departure_at(i, x, z, rho, rhoh, kind, k_a, lo, width, nbin, dep, depth, rho0, g, B):
+    """Buffer particles of kind k_a (x clipped into the bins' range: the channel leans
+    beyond them) and imposed-pressure walls whose x lies in the bins: rho = rho_h(z) + the
+    departure of their bin."""
+    k = kind[i]
+    if k == k_a or k == WALL_IMPOSED:
+        b = int(math.floor((x[i] - lo) / width))
+        if k != k_a and (b < 0 or b >= nbin):
+            return
+        if b < 0:
+            b = 0
+        if b >= nbin:
+            b = nbin - 1
+        r = hydrostatic_rho(z[i], depth, rho0, g, B) + dep[b]
+        rho[i] = r
+        rhoh[i] = r
 
 
 # ---------------------------------------------------------------- probes (probes.py)

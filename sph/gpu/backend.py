@@ -16,27 +16,9 @@ import types
 import numpy as np
 from numba import cuda
 
-from ..solver import Simulation, SimulationError
+from ..core.physics import PACKING_ROWS
+from ..solver import Simulation
 from . import kernels as K
-
-# what the cuda backend does not run: refused before the run, naming the key
-UNSUPPORTED = {
-    "parts.current": "the current generator's particle recycling",
-    "physics.packing_tau": "the packing relaxation",
-    "physics.packing_surface_tau": "the near-surface packing relaxation",
-}
-
-
-def unsupported(cfg) -> list[str]:
-    out = []
-    if (cfg.get("parts") or {}).get("current"):
-        out.append("parts.current")
-    ph = cfg["physics"]
-    for key in ("packing_tau", "packing_surface_tau"):
-        if float(ph[key]) > 0:
-            out.append(f"physics.{key}")
-    return out
-
 
 _FAMILIES = {}
 
@@ -66,6 +48,7 @@ class DeviceLoops:
     def __init__(self, fam):
         self.f = fam
         self._gauge_buffers = {}   # by gauge count: the gauges' x and their result
+        self._counts = None        # the current's transitions of a step
 
     def sample_gauges(self, gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s,
                       nx, nz, period, h, mass, alpha_d, out):
@@ -80,6 +63,46 @@ class DeviceLoops:
         self.f.k_gauges[_blocks(n), K.BLOCK](d_gx, ztop, zbot, dz, x, z, rho, kind, cell_start,
                                             x0, z0, inv_s, nx, nz, period, h, mass, alpha_d, d_out)
         d_out.copy_to_host(out)
+
+    # the current generator's hooks: every particle a thread, each body testing its kind
+    # (the CPU's loops visit only the indices current_collect lists)
+    def current_collect(self, kind, z, idx):
+        return kind.shape[0]
+
+    def current_impose(self, idx, m, x, z, u, w, rho, uh, wh, rhoh, kind, ui, wi, uo, wo, dt,
+                       depth, rho0, g, B):
+        self.f.k_current_impose[_blocks(x.shape[0]), K.BLOCK](x, z, u, w, rho, uh, wh, rhoh,
+                                                             kind, ui, wi, uo, wo, dt, depth,
+                                                             rho0, g, B)
+
+    def current_transitions(self, idx, m, x, z, rho, rhoh, kind, in_a, in_b, out_a, out_b,
+                            z_bottom, shift, depth, rho0, g, B, counts):
+        """``counts`` (host) gains the step's changes: four integers come back a step."""
+        if self._counts is None:
+            self._counts = cuda.device_array(4, np.int64)
+        self.f.k_fill[1, K.BLOCK](self._counts, 0)
+        self.f.k_current_transitions[_blocks(x.shape[0]), K.BLOCK](
+            x, z, rho, rhoh, kind, in_a, in_b, out_a, out_b, z_bottom, shift, depth, rho0, g, B,
+            self._counts)
+        counts += self._counts.copy_to_host()
+
+    def current_lid(self, z, w, wh, kind, z_lid):
+        self.f.k_current_lid[_blocks(z.shape[0]), K.BLOCK](z, w, wh, kind, z_lid)
+
+    def current_bed_departure(self, x, z, rho, kind, lo, width, nbin, zmax, depth, rho0, g, B,
+                              acc, cnt):
+        """``acc``, ``cnt`` (host) gain the bins' sums (atomic adds: their order, and so
+        the sums' last bits, vary from run to run)."""
+        d_acc, d_cnt = cuda.to_device(acc), cuda.to_device(cnt)
+        self.f.k_current_bed_departure[_blocks(x.shape[0]), K.BLOCK](
+            x, z, rho, kind, lo, width, nbin, zmax, depth, rho0, g, B, d_acc, d_cnt)
+        d_acc.copy_to_host(acc)
+        d_cnt.copy_to_host(cnt)
+
+    def current_add_departure(self, x, z, rho, rhoh, kind, k_a, lo, width, nbin, dep, depth,
+                              rho0, g, B):
+        self.f.k_current_add_departure[_blocks(x.shape[0]), K.BLOCK](
+            x, z, rho, rhoh, kind, k_a, lo, width, nbin, cuda.to_device(dep), depth, rho0, g, B)
 
     def sponge_forces(self, x, u, w, kind, ax, az, x_s, l_s, alpha_s, u_t):
         self.f.k_sponge[_blocks(x.shape[0]), K.BLOCK](x, u, w, kind, ax, az, x_s, l_s,
@@ -118,12 +141,6 @@ class CudaSimulation(Simulation):
     backend = "cuda"
 
     def __init__(self, cfg: dict):
-        bad = unsupported(cfg)
-        if bad:
-            raise SimulationError(
-                "--backend cuda does not run " + ", ".join(f"{k} ({UNSUPPORTED[k.split('=')[0]]})"
-                                                          for k in bad)
-                + ": run this scene on the cpu backend")
         super().__init__(cfg)
         self.adopt()
 
@@ -144,9 +161,6 @@ class CudaSimulation(Simulation):
     @classmethod
     def from_cpu(cls, sim):
         """A CPU Simulation (a checkpoint's) continued on the device."""
-        bad = unsupported(sim.cfg)
-        if bad:
-            raise SimulationError(f"--backend cuda does not run {', '.join(bad)}")
         sim.__class__ = cls
         sim.adopt()
         return sim
@@ -187,6 +201,18 @@ class CudaSimulation(Simulation):
         # the correction pass's rows (unread with the correction and the split off)
         corr = self.__dict__.get("_corr")
         self.d_corr = cuda.to_device(corr if corr is not None else np.zeros((1, 5)))
+        # the packing relaxation's scratch: C, the interior flags, the interior's sum and
+        # count, the near-surface tops (a column each) and sums (by bin and row, by row)
+        if self.packing:
+            self.d_conc = cuda.device_array(n, np.float64)
+            self.d_flag = cuda.device_array(n, np.int32)
+            self.d_psum = cuda.device_array(2, np.float64)
+            rows, nbin = PACKING_ROWS, self.packing_bins()
+            self.d_psurf = (cuda.device_array(self.grid.nx, np.float64),
+                            cuda.device_array(nbin * rows, np.float64),
+                            cuda.device_array(nbin * rows, np.float64),
+                            cuda.device_array(rows, np.float64),
+                            cuda.device_array(rows, np.float64))
         # shifting's sums: the pair pass writes them, the next step's shift reads them
         if self.shifting > 0:
             self.d_shift_sums = cuda.to_device(self._shift_sums)
@@ -298,8 +324,41 @@ class CudaSimulation(Simulation):
         f.k_shift_apply[bn, K.BLOCK](S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7],
                                      self.d_shift_sums, self.d_shift)
 
-    def relax_packing(self, elapsed):   # refused in __init__ (unsupported)
-        raise SimulationError("the packing relaxation is not on the cuda backend")
+    def relax_packing(self, elapsed):
+        """The packing relaxation on the device (the CPU's sequence, each loop a kernel):
+        the interior's mean C by a block reduction (two numbers come back), the
+        near-surface rows' tops and sums by atomics."""
+        g, k, S, f, bn = self.grid, self.k, self.d_S, self.fam, _blocks(self.n)
+        c, flag = self.d_conc, self.d_flag
+        f.k_packing_concentration[bn, K.BLOCK](S[0], S[1], S[4], self.d_kind, self.d_cell,
+                                               self.d_cell_start, g.nx, g.nz, g.period, k.h,
+                                               k.mass, self.alpha_d, c)
+        f.k_packing_interior[bn, K.BLOCK](S[0], S[1], self.d_kind, self.d_cell,
+                                          self.d_cell_start, g.nx, g.nz, g.period, k.h, c,
+                                          self.packing_surface_c, flag)
+        f_in = mean_c = 0.0
+        if self.packing_tau > 0:
+            f.k_fill[1, K.BLOCK](self.d_psum, 0.0)
+            f.k_packing_interior_sum[bn, K.BLOCK](c, flag, self.d_psum)
+            total, count = self.d_psum.copy_to_host()
+            if count > 0:
+                mean_c = total / count
+                f_in = min(1.0, elapsed / self.packing_tau)
+        f_s = min(1.0, elapsed / self.packing_surface_tau) if self.packing_surface_tau > 0 \
+            else 0.0
+        width, nbin = self.packing_surface_bin, self.packing_bins()
+        ztop, cnt, sm, rcnt, rsm = self.d_psurf
+        if f_s > 0:
+            f.k_fill[_blocks(g.nx), K.BLOCK](ztop, -math.inf)
+            for a in (cnt, sm, rcnt, rsm):
+                f.k_fill[_blocks(a.shape[0]), K.BLOCK](a, 0.0)
+            f.k_packing_ztop[bn, K.BLOCK](S[0], S[1], self.d_kind, flag, g.x0, g.s, g.nx, ztop)
+            f.k_packing_surface_sums[bn, K.BLOCK](S[0], S[1], self.d_kind, c, flag, g.x0, g.s,
+                                                  g.nx, k.dp, width, nbin, ztop, cnt, sm, rcnt,
+                                                  rsm)
+        f.k_packing_apply[bn, K.BLOCK](S[0], S[1], S[4], S[7], self.d_kind, c, flag, g.x0, g.s,
+                                       g.nx, k.dp, width, nbin, ztop, cnt, sm, rcnt, rsm,
+                                       mean_c, f_in, f_s)
 
     def rates(self):
         g, k, S = self.grid, self.k, self.d_S

@@ -250,15 +250,127 @@ def k_gauges(gx, ztop, zbot, dz, x, z, rho, kind, cell_start, x0, z0, inv_s, nx,
                  nz, period, h, mass, alpha_d, out)
 
 
+def k_packing_concentration(x, z, rho, kind, cell, cell_start, nx, nz, period, h, mass, alpha_d,
+                            c):
+    i = cuda.grid(1)
+    if i < x.shape[0]:
+        concentration_at(i, x, z, rho, kind, cell, cell_start, nx, nz, period, h, mass,  # noqa: F821
+                         alpha_d, c)
+
+
+def k_packing_interior(x, z, kind, cell, cell_start, nx, nz, period, h, c, c_surface, flag):
+    i = cuda.grid(1)
+    if i < x.shape[0]:
+        interior_flag_at(i, x, z, kind, cell, cell_start, nx, nz, period, h, c, c_surface,  # noqa: F821
+                         flag)
+
+
+def k_packing_interior_sum(c, flag, out):
+    """out[0] += the sum of C over the interior fluid, out[1] += its count: a block's sums
+    in shared memory, then one atomic add a block."""
+    sc = cuda.shared.array(BLOCK, dtype=float64)
+    sn = cuda.shared.array(BLOCK, dtype=float64)
+    t = cuda.threadIdx.x
+    i = cuda.grid(1)
+    a = 0.0
+    m = 0.0
+    if i < c.shape[0] and flag[i] == 1:
+        a = c[i]
+        m = 1.0
+    sc[t] = a
+    sn[t] = m
+    cuda.syncthreads()
+    s = BLOCK // 2
+    while s > 0:
+        if t < s:
+            sc[t] += sc[t + s]
+            sn[t] += sn[t + s]
+        cuda.syncthreads()
+        s //= 2
+    if t == 0:
+        cuda.atomic.add(out, 0, sc[0])
+        cuda.atomic.add(out, 1, sn[0])
+
+
+def k_packing_ztop(x, z, kind, flag, x0, s, nx, ztop):
+    i = cuda.grid(1)
+    if i < x.shape[0] and kind[i] == FLUID and flag[i] == 0:  # noqa: F821
+        cuda.atomic.max(ztop, surface_column(x[i], x0, s, nx), z[i])  # noqa: F821
+
+
+def k_packing_surface_sums(x, z, kind, c, flag, x0, s, nx, dp, width, nbin, ztop, cnt, sm,
+                           rcnt, rsm):
+    i = cuda.grid(1)
+    if i < x.shape[0] and kind[i] == FLUID and flag[i] == 0:  # noqa: F821
+        key, row = surface_key(x[i], z[i], ztop[surface_column(x[i], x0, s, nx)], x0, dp,  # noqa: F821
+                               width, nbin)
+        cuda.atomic.add(cnt, key, 1.0)
+        cuda.atomic.add(sm, key, c[i])
+        cuda.atomic.add(rcnt, row, 1.0)
+        cuda.atomic.add(rsm, row, c[i])
+
+
+def k_packing_apply(x, z, rho, rhoh, kind, c, flag, x0, s, nx, dp, width, nbin, ztop, cnt, sm,
+                    rcnt, rsm, mean_c, f_in, f_s):
+    i = cuda.grid(1)
+    if i < x.shape[0]:
+        packing_apply_at(i, x, z, rho, rhoh, kind, c, flag, x0, s, nx, dp, width, nbin, ztop,  # noqa: F821
+                         cnt, sm, rcnt, rsm, mean_c, f_in, f_s)
+
+
+def k_current_impose(x, z, u, w, rho, uh, wh, rhoh, kind, ui, wi, uo, wo, dt, depth, rho0, g,
+                     B):
+    i = cuda.grid(1)
+    if i < x.shape[0]:
+        buffer_impose_at(i, x, z, u, w, rho, uh, wh, rhoh, kind, ui, wi, uo, wo, dt, depth,  # noqa: F821
+                         rho0, g, B)
+
+
+def k_current_transitions(x, z, rho, rhoh, kind, in_a, in_b, out_a, out_b, z_bottom, shift,
+                          depth, rho0, g, B, counts):
+    i = cuda.grid(1)
+    if i < x.shape[0]:
+        c = buffer_transition_at(i, x, z, rho, rhoh, kind, in_a, in_b, out_a, out_b,  # noqa: F821
+                                 z_bottom, shift, depth, rho0, g, B)
+        if c > 0:
+            cuda.atomic.add(counts, c - 1, 1)
+
+
+def k_current_lid(z, w, wh, kind, z_lid):
+    i = cuda.grid(1)
+    if i < z.shape[0]:
+        lid_at(i, z, w, wh, kind, z_lid)  # noqa: F821
+
+
+def k_current_bed_departure(x, z, rho, kind, lo, width, nbin, zmax, depth, rho0, g, B, acc,
+                            cnt):
+    i = cuda.grid(1)
+    if i < x.shape[0]:
+        b = bed_bin(i, x, z, kind, lo, width, nbin, zmax)  # noqa: F821
+        if b >= 0:
+            cuda.atomic.add(acc, b, rho[i] - hydrostatic_rho(z[i], depth, rho0, g, B))  # noqa: F821
+            cuda.atomic.add(cnt, b, 1.0)
+
+
+def k_current_add_departure(x, z, rho, rhoh, kind, k_a, lo, width, nbin, dep, depth, rho0, g,
+                            B):
+    i = cuda.grid(1)
+    if i < x.shape[0]:
+        add_departure_at(i, x, z, rho, rhoh, kind, k_a, lo, width, nbin, dep, depth, rho0,  # noqa: F821
+                         g, B)
+
+
 KERNELS = (k_fill, k_cells, k_scan, k_scatter, k_order_cells, k_gather_rows,
            k_gather_particles, k_gather_int,
            k_eos, k_wall_pressure, k_shepard, k_take_density, k_shift_mark, k_shift_of,
            k_shift_apply, k_rates, k_correction, k_wrap, k_bounds, k_kdk, k_verlet, k_copy, k_reflect, k_sponge,
-           k_gauges)
+           k_gauges, k_packing_concentration, k_packing_interior, k_packing_interior_sum,
+           k_packing_ztop, k_packing_surface_sums, k_packing_apply, k_current_impose, k_current_transitions, k_current_lid,
+           k_current_bed_departure, k_current_add_departure)
 PAIR_KERNELS = ("k_rates",)
 # the kernels whose neighbour windows wrap in a periodic domain
 WINDOW_KERNELS = ("k_wall_pressure", "k_shepard", "k_shift_mark", "k_rates",
-                  "k_correction", "k_gauges")
+                  "k_correction", "k_gauges", "k_packing_concentration", "k_packing_interior")
 
 
 def _device(fn):

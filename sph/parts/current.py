@@ -40,7 +40,6 @@ import math
 import numpy as np
 
 from .. import theory
-from .._numba import njit
 from ..keys import Bool, ConfigError, Dict, Num, Str
 from ..core import kinds
 from ..scene import Particles, hydrostatic_density
@@ -85,132 +84,6 @@ def seiche_period(length, depth, g=9.81):
     ringing with amplitude proportional to |sin(omega_n t0 / 2)| / (omega_n t0 / 2); with
     omega_n = n omega_1 (long waves) and t0 = 2 pi / omega_1 every mode is left at rest."""
     return 2.0 * length / math.sqrt(g * depth)
-
-
-@njit(cache=True)
-def _hydrostatic_rho(z, depth, rho0, g, B):
-    """Inverse Tait EOS of p = rho0 g (depth - z): the jitted twin of
-    ``scene.hydrostatic_density`` (without its clip at p >= 0; buffers lie under water)."""
-    return rho0 * (1.0 + rho0 * g * (depth - z) / B) ** (1.0 / 7.0)
-
-
-@njit(cache=True)
-def _collect(kind, z, k_in, k_out, k_fluid, idx):
-    """Indices of the buffer particles (kinds k_in, k_out) and of the fluid below the bed's
-    plane z = 0 into ``idx``; returns how many. The hooks below then touch these few hundred
-    particles only. A loop over every particle that stores under a condition is what they
-    were before, and Numba vectorises such a loop with masked stores, which run some 300
-    times slower than a plain loop on the AMD EPYC machine measured here (35 000 particles:
-    0.46 ms a call against 0.03 ms; docs/notes/step-cost.md). This loop stores into ``idx``
-    at a running count, which keeps it scalar."""
-    m = 0
-    for i in range(kind.shape[0]):
-        k = kind[i]
-        if k == k_in or k == k_out or (k == k_fluid and z[i] < 0.0):
-            idx[m] = i
-            m += 1
-    return m
-
-
-@njit(cache=True)
-def _impose(idx, m, x, z, u, w, rho, uh, wh, rhoh, kind, k_in, k_out, ui, wi, uo, wo, dt,
-            depth, rho0, g, B):
-    """Move buffer particles (among idx[:m]) with their imposed velocity; hydrostatic
-    density."""
-    for a in range(m):
-        i = idx[a]
-        k = kind[i]
-        if k == k_in or k == k_out:
-            if k == k_in:
-                uu, ww = ui, wi
-            else:
-                uu, ww = uo, wo
-            x[i] += dt * uu
-            z[i] += dt * ww
-            u[i] = uu
-            w[i] = ww
-            uh[i] = uu
-            wh[i] = ww
-            r = _hydrostatic_rho(z[i], depth, rho0, g, B)
-            rho[i] = r
-            rhoh[i] = r
-
-
-@njit(cache=True)
-def _transitions(idx, m, x, z, u, w, rho, uh, wh, rhoh, kind, k_fluid, k_in, k_out,
-                 in_a, in_b, out_a, out_b, z_bottom, shift, depth, rho0, g, B):
-    """Kind changes and recycling among idx[:m] (from :func:`_collect`); returns
-    (to_fluid, to_outlet, recycled, to_inlet)."""
-    n_f = 0
-    n_o = 0
-    n_r = 0
-    n_i = 0
-    for a in range(m):
-        i = idx[a]
-        k = kind[i]
-        if k == k_in:
-            if z[i] > 0.0:
-                kind[i] = k_fluid
-                n_f += 1
-        elif k == k_out:
-            if z[i] < z_bottom:
-                x[i] -= shift
-                kind[i] = k_in
-                n_r += 1
-        elif k == k_fluid and z[i] < 0.0:
-            if out_a <= x[i] <= out_b:
-                kind[i] = k_out
-                n_o += 1
-            elif in_a <= x[i] <= in_b:
-                kind[i] = k_in
-                n_i += 1
-            else:
-                continue
-            r = _hydrostatic_rho(z[i], depth, rho0, g, B)
-            rho[i] = r
-            rhoh[i] = r
-    return n_f, n_o, n_r, n_i
-
-
-@njit(cache=True)
-def _bed_departure(x, z, rho, kind, k_fluid, lo, width, nbin, zmax, depth, rho0, g, B,
-                   acc, cnt):
-    """Per bin of width ``width`` from x = lo: the sum and count of the fluid's density
-    departure from hydrostatic, rho - rho_h(z), over fluid with 0 < z < zmax."""
-    for i in range(x.shape[0]):
-        if kind[i] == k_fluid and z[i] > 0.0 and z[i] < zmax:
-            b = int(math.floor((x[i] - lo) / width))
-            if 0 <= b < nbin:
-                acc[b] += rho[i] - _hydrostatic_rho(z[i], depth, rho0, g, B)
-                cnt[b] += 1.0
-
-
-@njit(cache=True)
-def _add_departure(x, z, rho, rhoh, kind, k_a, k_b, lo, width, nbin, dep, depth, rho0, g, B):
-    """Buffer particles of kind k_a (x clipped into the bins' range: the channel leans
-    beyond them) and particles of kind k_b whose x lies in the bins: rho = rho_h(z) + the
-    departure of their bin."""
-    for i in range(x.shape[0]):
-        k = kind[i]
-        if k == k_a or k == k_b:
-            b = int(math.floor((x[i] - lo) / width))
-            if k != k_a and (b < 0 or b >= nbin):
-                continue
-            if b < 0:
-                b = 0
-            if b >= nbin:
-                b = nbin - 1
-            r = _hydrostatic_rho(z[i], depth, rho0, g, B) + dep[b]
-            rho[i] = r
-            rhoh[i] = r
-
-
-@njit(cache=True)
-def _lid(z, w, wh, kind, k_fluid, z_lid):
-    for i in range(z.shape[0]):
-        if kind[i] == k_fluid and z[i] > z_lid:
-            w[i] = 0.0
-            wh[i] = 0.0
 
 
 def channel_rows(x_o, lam, n_col, n_rows, dp):
@@ -393,38 +266,36 @@ class Current(Part):
         return zeta, ux, wz
 
     def _candidates(self, sim):
-        """idx, m: the buffer particles and the fluid below the bed (:func:`_collect`)."""
+        """idx, m: the buffer particles and the fluid below the bed (``current_collect``:
+        on the CPU their indices, on the device every particle, each body testing its
+        kind)."""
         idx = getattr(self, "_idx", None)
         if idx is None or idx.shape[0] != sim.n:
             idx = self._idx = np.empty(sim.n, np.int64)
-        return idx, _collect(sim.kind, sim.S[1], kinds.BUFFER_IN, kinds.BUFFER_OUT,
-                             kinds.FLUID, idx)
+        return idx, sim.loops.current_collect(sim.kind, sim.S[1], idx)
 
     def before_forces(self, sim, t):
         # buffer velocity at time t enters the rate pass (viscosity, XSPH, DBC continuity)
         self.zeta, ux, wz = self.velocities(t)
-        S = sim.S
+        k, S = self.k, sim.S
         idx, m = self._candidates(sim)
-        _impose(idx, m, S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], sim.kind,
-                kinds.BUFFER_IN, kinds.BUFFER_OUT, ux, wz, ux, -wz, 0.0, self.k.depth,
-                self.k.rho0, self.k.g, self.k.B)
+        sim.loops.current_impose(idx, m, S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7],
+                                 sim.kind, ux, wz, ux, -wz, 0.0, k.depth, k.rho0, k.g, k.B)
 
     def after_step(self, sim, t, dt):
         k, S = self.k, sim.S
         # move buffers with the velocity at mid-step
         _, ux, wz = self.velocities(t + 0.5 * dt)
         idx, m = self._candidates(sim)
-        _impose(idx, m, S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], sim.kind,
-                kinds.BUFFER_IN, kinds.BUFFER_OUT, ux, wz, ux, -wz, dt, k.depth, k.rho0, k.g,
-                k.B)
-        n = _transitions(idx, m, S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], sim.kind,
-                         kinds.FLUID, kinds.BUFFER_IN, kinds.BUFFER_OUT, self.in_box[0],
-                         self.in_box[1], self.out_box[0], self.out_box[1], self.z_bottom,
-                         self.shift, k.depth, k.rho0, k.g, k.B)
-        self.counts += np.array(n, np.int64)
+        sim.loops.current_impose(idx, m, S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7],
+                                 sim.kind, ux, wz, ux, -wz, dt, k.depth, k.rho0, k.g, k.B)
+        sim.loops.current_transitions(idx, m, S[0], S[1], S[4], S[7], sim.kind,
+                                      self.in_box[0], self.in_box[1], self.out_box[0],
+                                      self.out_box[1], self.z_bottom, self.shift, k.depth,
+                                      k.rho0, k.g, k.B, self.counts)
         if self.c["rigid_lid"] and t + dt <= self.t0:
-            _lid(S[1], S[3], S[6], sim.kind, kinds.FLUID,
-                 k.depth - self.c["lid_layers"] * k.dp)
+            sim.loops.current_lid(S[1], S[3], S[6], sim.kind,
+                                  k.depth - self.c["lid_layers"] * k.dp)
         if self.c.get("buffer_pressure", "hydrostatic") != "hydrostatic":
             # .get: a checkpoint written before the key existed resumes hydrostatic
             self._buffer_pressure(sim, dt)
@@ -438,16 +309,16 @@ class Current(Part):
         for j, (lo, nbin) in enumerate(self._pbins):
             acc = np.zeros(nbin)
             cnt = np.zeros(nbin)
-            _bed_departure(S[0], S[1], S[4], sim.kind, kinds.FLUID, lo, self._pw, nbin,
-                           2 * k.h, k.depth, k.rho0, k.g, k.B, acc, cnt)
+            sim.loops.current_bed_departure(S[0], S[1], S[4], sim.kind, lo, self._pw, nbin,
+                                            2 * k.h, k.depth, k.rho0, k.g, k.B, acc, cnt)
             dep = np.where(cnt > 0, acc / np.maximum(cnt, 1.0), 0.0)
             if self.c["buffer_pressure"] == "wave":
                 a = min(1.0, dt / self.c["buffer_pressure_tau"])
                 self._pslow[j] += a * (dep - self._pslow[j])
                 dep = dep - self._pslow[j]
             kb = kinds.BUFFER_IN if j == 0 else kinds.BUFFER_OUT
-            _add_departure(S[0], S[1], S[4], S[7], sim.kind, kb, kinds.WALL_IMPOSED, lo,
-                           self._pw, nbin, dep, k.depth, k.rho0, k.g, k.B)
+            sim.loops.current_add_departure(S[0], S[1], S[4], S[7], sim.kind, kb, lo,
+                                            self._pw, nbin, dep, k.depth, k.rho0, k.g, k.B)
 
     def sample(self, sim):
         kk = sim.kind
