@@ -26,7 +26,8 @@ import numpy as np
 TARGETS = ((8, 0), (9, 0))
 PRECISIONS = ("float64", "mixed")
 # the scenes whose runs launch every kernel between them (dynamic and extrapolated walls,
-# shifting, the Shepard filter, XSPH continuity, both integrators, piston and sponge)
+# shifting, the Shepard filter, XSPH continuity, both integrators, piston, sponge, current
+# generator and packing)
 SCENES = (
     ("config/scenes/wave_alone.yaml", 0.02,
      ["physics.wall_boundary=extrapolated", "physics.shifting=0.05", "physics.shepard_every=1",
@@ -37,6 +38,10 @@ SCENES = (
      ["tank.length=0.69", "parts.standing_wave.wavelength=0.69", "tank.periodic=true",
       "physics.gradient_correction=0.5", "physics.hydrostatic_split=true",
       "probes.gauges=[]"]),
+    # the current generator's hooks (buffer pressure, lid) and the packing relaxation
+    ("config/scenes/current_alone.yaml", 0.04,
+     ["parts.current.buffer_pressure=wave", "parts.current.rigid_lid=true",
+      "parts.current.ramp_time=1.0", "physics.packing_every=1"]),
 )
 # a kernel's name in the table for its builds with the correction, with wrapping windows,
 # with shifting's sums in the pair pass
