@@ -169,7 +169,7 @@ class CudaSimulation(Simulation):
         """This simulation (a checkpoint's, host state only) continued on the CPU."""
         self.__class__ = Simulation
         self.loops = self.__dict__.pop("cpu_loops", self.__dict__.get("loops"))
-        for k in [k for k in self.__dict__ if k.startswith("d_") or k in ("fam", "fam_pairs")]:
+        for k in [k for k in self.__dict__ if k.startswith(("d_", "fam"))]:
             del self.__dict__[k]
         return self
 
@@ -242,7 +242,7 @@ class CudaSimulation(Simulation):
         backend."""
         self.to_host()
         d = {k: v for k, v in self.__dict__.items()
-             if not k.startswith("d_") and k not in ("fam", "fam_pairs", "loops", "cpu_loops")}
+             if not k.startswith(("d_", "fam")) and k not in ("loops", "cpu_loops")}
         return d
 
     def __setstate__(self, d):
