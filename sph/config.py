@@ -81,6 +81,11 @@ SCHEMA = Dict({
                                  doc="w of the correction: switch (1 where the kernel sum "
                                      ">= 0.98 and det M >= 0.05, else 0) or taper (det M / "
                                      "(det M + 0.3))"),
+        "correction_lag": Bool(False,
+                               doc="the correction's M and kernel sum from the last step's "
+                                   "pair pass (one drift old) in place of the correction's "
+                                   "own neighbour pass; needs gradient_correction > 0 "
+                                   "(docs/method.md, gradient correction)"),
         "hydrostatic_split": Bool(False,
                                   doc="the pair sum of the pressure gradient on p - p_h(z), "
                                       "p_h from the still level, with the exact -grad p_h / "
@@ -248,6 +253,10 @@ def check_physics(cfg: dict):
         if t["length"] < 5.0 * ph["h_over_dp"] * dp:
             raise ConfigError(f"tank.periodic: tank.length = {t['length']:g} m must be at least "
                               f"5 h = {5.0 * ph['h_over_dp'] * dp:g} m")
+    ph = cfg["physics"]
+    if ph["correction_lag"] and ph["gradient_correction"] == 0:
+        raise ConfigError("physics.correction_lag = true needs physics.gradient_correction "
+                          "in (0, 1] (it is 0: no correction to lag)")
     ids = [g["id"] for g in cfg["probes"]["gauges"]]
     if len(set(ids)) != len(ids):
         raise ConfigError(f"probes.gauges: ids must be unique, got {ids}")

@@ -130,12 +130,15 @@ class Simulation:
         # physics.shifting: particle shifting each step (core/shifting.py)
         self.shifting = float(ph["shifting"])
         self.shifting_every = int(ph["shifting_every"])
-        self._shift_sums = np.zeros((n, 9)) if self.shifting > 0 else None
-        self._shift = np.zeros((n, 2)) if self.shifting > 0 else None
         # physics.gradient_correction and physics.hydrostatic_split: the correction pass's
         # rows after each EOS (core/physics.py, correction_at); none with both off
         self.gc_theta = float(ph.get("gradient_correction", 0.0))
         self.gc = 0 if self.gc_theta == 0 else (2 if ph.get("correction_form") == "mean" else 1)
+        # physics.correction_lag: the pair pass sums M too (four more columns), every step
+        self.gc_lag = bool(ph.get("correction_lag")) and self.gc > 0
+        width = 13 if self.gc_lag else 9
+        self._shift_sums = np.zeros((n, width)) if (self.shifting > 0 or self.gc_lag) else None
+        self._shift = np.zeros((n, 2)) if self.shifting > 0 else None
         self.gc_taper = ph.get("correction_weight", "switch") == "taper"
         self.rho_g = k.rho0 * ph["g"] if ph.get("hydrostatic_split") else 0.0
         self.z_still = k.depth
@@ -229,8 +232,8 @@ class Simulation:
         self.pid, self._pid2 = self._pid2, self.pid
         gather_int(self.cell, self.perm, self._cell2)
         self.cell, self._cell2 = self._cell2, self.cell
-        if self._shift_sums is not None and self.shift_due():
-            # the last pair pass's sums, for this step's shift
+        if self._shift_sums is not None and (self.shift_due() or self.gc_lag):
+            # the last pair pass's sums, for this step's shift (and correction)
             self._shift_sums = np.take(self._shift_sums, self.perm, axis=0)
 
     def shift_due(self):
@@ -239,8 +242,9 @@ class Simulation:
         return self.shifting > 0 and self.step > 0 and self.step % self.shifting_every == 0
 
     def sums_due(self):
-        """Whether this step's pair pass takes shifting's sums: the next step shifts."""
-        return self.shifting > 0 and (self.step + 1) % self.shifting_every == 0
+        """Whether this step's pair pass takes shifting's sums: the next step shifts, or
+        corrects from them (every step with physics.correction_lag)."""
+        return self.gc_lag or (self.shifting > 0 and (self.step + 1) % self.shifting_every == 0)
 
     def eos(self):
         equation_of_state(self.S[4], self.k.rho0, self.k.c0, self.gz, self.p, self.cs, self.pr,
@@ -327,6 +331,11 @@ class Simulation:
         """The correction pass (core/physics.py, correction_at): each fluid particle's
         blended gradient correction and hydrostatic split, for the pair pass."""
         S, g, k = self.S, self.grid, self.k
+        if self.gc_lag and self.step > 0:   # from the last pair pass's sums
+            self.loops.correction_from_sums(S[1], S[4], self.kind, k.h, self.gc_theta,
+                                            self.gc == 2, self.gc_taper, self.rho_g,
+                                            self.z_still, self._shift_sums, self._corr)
+            return
         self.loops.correction(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz, g.period,
                    k.h, k.mass, self.alpha_d, self.gc_theta, self.gc == 2, self.gc_taper,
                    self.rho_g, self.z_still, self._corr)
@@ -598,6 +607,8 @@ def load_checkpoint(path: Path):
         sim._shift_sums = sim._shift = None
     if not hasattr(sim, "shifting_every"):  # written before physics.shifting_every (1)
         sim.shifting_every = 1
+    if not hasattr(sim, "gc_lag"):  # written before physics.correction_lag (false)
+        sim.gc_lag = False
     return sim, d["recorder"]
 
 

@@ -137,3 +137,57 @@ def test_the_pair_pass_sums_shiftings_gradients_as_their_own_pass_does(state):
             assert scale > 0, c
             np.testing.assert_allclose(ss[:, c], ref[:, c], rtol=0, atol=1e-11 * scale,
                                        err_msg=f"column {c}, symmetric={symmetric}")
+
+
+@pytest.mark.parametrize("scene,sets", [
+    # walls, paddle and the current's kinds within 2h of the fluid: the walls' flag
+    ("config/scenes/current_alone.yaml", ["resolution.dp=0.04", "physics.gradient_correction=0.5",
+                                          "physics.correction_lag=true"]),
+    # periodic, disordered, the mean form tapered, with shifting
+    ("config/scenes/standing_wave.yaml", ["resolution.dp=0.02", "tank.periodic=true",
+                                          "fluid.jitter=0.2", "physics.gradient_correction=0.7",
+                                          "physics.correction_form=mean",
+                                          "physics.correction_weight=taper",
+                                          "physics.shifting=0.05", "physics.correction_lag=true"]),
+], ids=["walls_reverse_switch", "periodic_mean_taper_shifting"])
+def test_the_lagged_correction_from_the_pair_pass_is_the_correction_pass(scene, sets):
+    """physics.correction_lag: both pair passes sum M and the walls' flag, and the rows
+    made from them (correction_from_sums) are the correction pass's rows on the same state
+    to rounding; some fluid rows are corrected, some switched off beside a wall."""
+    state = _state(scene, sets, steps=10)
+    g, k, S = state.grid, state.k, state.S
+    args = (state.gc_theta, state.gc == 2, state.gc_taper, state.rho_g, state.z_still)
+    ref = np.full((state.n, 5), np.nan)
+    state.loops.correction(S[0], S[1], S[4], state.kind, state.cell, g.cell_start, g.nx, g.nz,
+                           g.period, k.h, k.mass, state.alpha_d, *args, ref)
+    fluid = state.kind == kinds.FLUID
+    corrected = fluid & (np.abs(ref[:, 0] - 1.0) > 1e-6)
+    assert corrected.sum() > 100
+    for symmetric in (False, True):
+        ss = np.full((state.n, 13), np.nan)
+        sim_ss = state._shift_sums
+        state._shift_sums = ss
+        try:
+            _rates_with(state, symmetric, ss)
+        finally:
+            state._shift_sums = sim_ss
+        rows = np.full((state.n, 5), np.nan)
+        state.loops.correction_from_sums(S[1], S[4], state.kind, k.h, *args, ss, rows)
+        np.testing.assert_allclose(rows, ref, rtol=0, atol=1e-11,
+                                   err_msg=f"symmetric={symmetric}")
+    if "current" in scene:   # rows left at I beside the walls, by the flag
+        assert np.count_nonzero(fluid & ~corrected) > 10
+
+
+def _rates_with(sim, symmetric, ss):
+    g, k, S = sim.grid, sim.k, sim.S
+    out = [np.full(sim.n, np.nan) for _ in NAMES]
+    head = (S[0], S[1], S[2], S[3], S[4], sim.pr, sim.cs, sim.irho, sim.hq, sim.kind)
+    tail = (k.h, k.mass, k.alpha, sim.alpha_wall, k.eps, sim.alpha_d, sim.delta, k.c0, None,
+            None, sim._corr, sim.gc, sim.rho_g, *out, ss)
+    fam = family_for("float64", True, bool(sim.period), True)
+    if symmetric:
+        fam.compute_rates_sym(*head, g.cell_start, g.nx, g.nz, g.period, *tail,
+                              column_chunks(g.nx), np.zeros((sim.n, 6)))
+    else:
+        fam.compute_rates(*head, sim.cell, g.cell_start, g.nx, g.nz, g.period, *tail)

@@ -45,11 +45,13 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
     # shifting's sums (physics.shift_sums_at) in the same pass, each pair's both sides, the
     # particle's own term in C added at the end
     shifted = SHIFTED and ss.shape[0] > 1  # noqa: F821
+    # and the correction matrix's (physics.correction_lag), both sides of each pair too
+    lagm = shifted and ss.shape[1] > 9
     for i in prange(n):
         for m in range(6):
             acc[i, m] = 0.0
         if shifted:
-            for m in range(9):
+            for m in range(ss.shape[1]):
                 ss[i, m] = 0.0
     nch = chunks.shape[0] - 1
     # periodic in x, the last chunk writes into the first: with an odd number of chunks it
@@ -85,6 +87,10 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
                         sc = 0.0
                         scx = 0.0
                         scz = 0.0
+                        smxx = 0.0
+                        smxz = 0.0
+                        smzz = 0.0
+                        swl = 0.0
                         sux = 0.0
                         suz = 0.0
                         swx = 0.0
@@ -134,6 +140,12 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
                                             swz -= dw * gzs
                                             srx += drj * gxs
                                             srz += drj * gzs
+                                        elif lagm:
+                                            swl = 1.0
+                                        if lagm:
+                                            smxx -= gxs * dx
+                                            smxz -= gxs * dz
+                                            smzz -= gzs * dz
                                     if fj:   # j receives: grad_j W = -f (dx, dz), i's volume
                                         vi = mass / rhoi
                                         gxs = vi * f * dx
@@ -148,6 +160,12 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
                                             ss[j, 6] -= dw * gzs
                                             ss[j, 7] += drj * gxs
                                             ss[j, 8] += drj * gzs
+                                        elif lagm:
+                                            ss[j, 12] = 1.0
+                                        if lagm:   # grad_j W = -f (dx, dz), r_i - r_j = (dx, dz)
+                                            ss[j, 9] -= gxs * dx
+                                            ss[j, 10] -= gxs * dz
+                                            ss[j, 11] -= gzs * dz
                                 if plain:
                                     if xsu is not None:
                                         cont = (F(uci - u[j] - xsu[j]) * dx  # noqa: F821
@@ -242,6 +260,12 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
                             ss[i, 6] += swz
                             ss[i, 7] += srx
                             ss[i, 8] += srz
+                            if lagm:
+                                ss[i, 9] += smxx
+                                ss[i, 10] += smxz
+                                ss[i, 11] += smzz
+                                if swl > 0.0:
+                                    ss[i, 12] = 1.0
     em = eps * mass
     if shifted:
         w0 = kernel_w(F(0.0), adf)  # noqa: F821
@@ -291,6 +315,12 @@ def correction(x, z, rho, kind, cell, cell_start, nx, nz, period, h, mass, alpha
     for i in prange(x.shape[0]):
         correction_at(i, x, z, rho, kind, cell, cell_start, nx, nz, period, h, mass,  # noqa: F821
                       alpha_d, theta, mean_form, taper, rho_g, z_s, out)
+
+
+def correction_from_sums(z, rho, kind, h, theta, mean_form, taper, rho_g, z_s, ss, out):
+    for i in prange(z.shape[0]):
+        correction_from_sums_at(i, z, rho, kind, h, theta, mean_form, taper, rho_g, z_s, ss,  # noqa: F821
+                                out)
 
 
 def wrap_periodic(x, x0, period):
@@ -457,7 +487,7 @@ _SERIAL = ("step_bounds", "current_collect", "current_impose", "current_transiti
            "packing_surface_sums")
 _PAIR_PASS = ("compute_rates", "compute_rates_sym")
 _LOOPS = (equation_of_state, compute_rates, compute_rates_sym, step_bounds, shepard_filter,
-          extrapolate_wall_pressure, correction, wrap_periodic, shift_sums, apply_shift, verlet_step, kdk_step,
+          extrapolate_wall_pressure, correction, correction_from_sums, wrap_periodic, shift_sums, apply_shift, verlet_step, kdk_step,
           reflect_at_walls, sponge_forces, sample_gauges, sample_points, current_collect,
           current_impose, current_transitions, current_lid, current_bed_departure,
           current_add_departure, packing_concentration, packing_interior,

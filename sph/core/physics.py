@@ -274,6 +274,12 @@ def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start,
     smu = 0.0
     sdd = 0.0
     shifted = SHIFTED and ss.shape[0] > 1
+    # the correction matrix's sums too (physics.correction_lag): the next step's rows
+    lagm = shifted and ss.shape[1] > 9
+    smxx = 0.0
+    smxz = 0.0
+    smzz = 0.0
+    swl = 0.0
     sc = 0.0
     scx = 0.0
     scz = 0.0
@@ -312,6 +318,12 @@ def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start,
                     swz -= dw * gzs
                     srx += (rho[j] - rhoi) * gxs
                     srz += (rho[j] - rhoi) * gzs
+                elif lagm:
+                    swl = 1.0
+                if lagm:   # M_i = sum_j V_j (r_j - r_i) (x) grad_i W_ij (correction_at)
+                    smxx -= gxs * dx
+                    smxz -= gxs * dz
+                    smzz -= gzs * dz
             if plain:
                 if xsu is not None:
                     sdr += (F(uci - u[j] - xsu[j]) * dx + F(wci - w[j] - xsw[j]) * dz) * f
@@ -370,13 +382,18 @@ def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start,
         ss[i, 6] = swz
         ss[i, 7] = srx
         ss[i, 8] = srz
+        if lagm:
+            ss[i, 9] = smxx
+            ss[i, 10] = smxz
+            ss[i, 11] = smzz
+            ss[i, 12] = swl
 
 
 def no_shift_sums_at(i, ss):
     """Shifting's row of a particle that is not fluid: C = 2 (never surface), the rest 0."""
     if SHIFTED and ss.shape[0] > 1:
         ss[i, 0] = 2.0
-        for c in range(1, 9):
+        for c in range(1, ss.shape[1]):
             ss[i, c] = 0.0
 
 
@@ -490,11 +507,7 @@ def correction_at(i, x, z, rho, kind, cell, cell_start, nx, nz, period, h, mass,
     GC_DET (0 elsewhere), or w_i = det M_i / (det M_i + GC_TAPER) with ``taper``; t_i = 0 for
     a particle with a wall or paddle particle within 2h. The reverse form stores B_i = I +
     t_i (M_i^-1 - I), the mean form A_i = I + t_i (M_i - I). Other kinds: I, s = 0."""
-    out[i, 0] = 1.0
-    out[i, 1] = 0.0
-    out[i, 2] = 1.0
-    out[i, 3] = 0.0
-    out[i, 4] = rho_g * (z_s - z[i]) / (rho[i] * rho[i])
+    correction_init(i, z, rho, rho_g, z_s, out)
     if kind[i] != FLUID:
         return
     r2max = 4.0 * h * h
@@ -526,7 +539,33 @@ def correction_at(i, x, z, rho, kind, cell, cell_start, nx, nz, period, h, mass,
             mzz -= f * dz * dz
             if not is_moving(kind[j]):
                 walls = True
-    s = ((z_s - zi) * inv_h - SPLIT_H0) / (SPLIT_H1 - SPLIT_H0)
+    correction_rows(i, zi, h, theta, mean_form, taper, z_s, sc, mxx, mxz, mzz, walls, out)
+
+
+def correction_init(i, z, rho, rho_g, z_s, out):
+    """Row i before its sums: the identity, no split, p_h(z_i) / rho_i^2."""
+    out[i, 0] = 1.0
+    out[i, 1] = 0.0
+    out[i, 2] = 1.0
+    out[i, 3] = 0.0
+    out[i, 4] = rho_g * (z_s - z[i]) / (rho[i] * rho[i])
+
+
+def correction_from_sums_at(i, z, rho, kind, h, theta, mean_form, taper, rho_g, z_s, ss, out):
+    """Row i of the correction from the last pair pass's sums (``physics.correction_lag``:
+    C in ss[i, 0], M_i in ss[i, 9:12], a wall or paddle neighbour in ss[i, 12]), in place of
+    the correction pass's neighbour loop; the sums are one drift old."""
+    correction_init(i, z, rho, rho_g, z_s, out)
+    if kind[i] != FLUID:
+        return
+    correction_rows(i, z[i], h, theta, mean_form, taper, z_s, ss[i, 0], ss[i, 9], ss[i, 10],
+                    ss[i, 11], ss[i, 12] > 0.0, out)
+
+
+def correction_rows(i, zi, h, theta, mean_form, taper, z_s, sc, mxx, mxz, mzz, walls, out):
+    """Row i of a fluid particle from its kernel sum sc, its M_i and whether a wall or
+    paddle particle lies within 2h (correction_at)."""
+    s = ((z_s - zi) * (1.0 / h) - SPLIT_H0) / (SPLIT_H1 - SPLIT_H0)
     out[i, 3] = 0.0 if s < 0.0 else (1.0 if s > 1.0 else s)
     if theta == 0.0 or walls:
         return

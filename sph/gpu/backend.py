@@ -152,7 +152,8 @@ class CudaSimulation(Simulation):
         periodic = bool(self.period)
         self.fam = _family("float64", False, periodic)
         corrected = self.__dict__.get("_corr") is not None
-        self.fam_pairs = _family(self.precision, corrected, periodic, self.shifting > 0)
+        self.fam_pairs = _family(self.precision, corrected, periodic,
+                                 self._shift_sums is not None)
         # the pass without shifting's sums, for the steps that take none (shifting_every)
         self.fam_pairs_plain = _family(self.precision, corrected, periodic, False)
         self.loops = DeviceLoops(self.fam)
@@ -214,9 +215,10 @@ class CudaSimulation(Simulation):
                             cuda.device_array(rows, np.float64),
                             cuda.device_array(rows, np.float64))
         # shifting's sums: the pair pass writes them, the next step's shift reads them
-        if self.shifting > 0:
+        if self._shift_sums is not None:   # (and the correction's, with correction_lag)
             self.d_shift_sums = cuda.to_device(self._shift_sums)
             self.d_shift_sums2 = cuda.device_array_like(self.d_shift_sums)
+        if self.shifting > 0:
             self.d_shift = cuda.to_device(self._shift)
         else:
             self.d_shift_sums = cuda.to_device(np.zeros((1, 9)))
@@ -233,7 +235,7 @@ class CudaSimulation(Simulation):
             setattr(self, name, getattr(self, "d_" + name).copy_to_host())
         if self.xs is not None:
             self.xs = self.d_xs.copy_to_host()
-        if self.shifting > 0:
+        if self._shift_sums is not None:
             self._shift_sums = self.d_shift_sums.copy_to_host()
         self.n_reflected = int(self.d_reflected.copy_to_host()[0])
 
@@ -285,7 +287,8 @@ class CudaSimulation(Simulation):
         self.d_pid, self.d_pid2 = self.d_pid2, self.d_pid
         f.k_gather_int[bn, K.BLOCK](self.d_cell, self.d_perm, self.d_cell2)
         self.d_cell, self.d_cell2 = self.d_cell2, self.d_cell
-        if self.shift_due():   # the last pair pass's sums, for this step's shift
+        if self.shift_due() or self.gc_lag:   # the last pair pass's sums, for this step's
+            #                                     shift (and correction)
             f.k_gather_particles[bn, K.BLOCK](self.d_shift_sums, self.d_perm,
                                               self.d_shift_sums2)
             self.d_shift_sums, self.d_shift_sums2 = self.d_shift_sums2, self.d_shift_sums
@@ -373,6 +376,11 @@ class CudaSimulation(Simulation):
 
     def correct(self):
         g, k, S = self.grid, self.k, self.d_S
+        if self.gc_lag and self.step > 0:   # from the last pair pass's sums
+            self.fam.k_correction_from_sums[_blocks(self.n), K.BLOCK](
+                S[1], S[4], self.d_kind, k.h, self.gc_theta, self.gc == 2, self.gc_taper,
+                self.rho_g, self.z_still, self.d_shift_sums, self.d_corr)
+            return
         self.fam.k_correction[_blocks(self.n), K.BLOCK](
             S[0], S[1], S[4], self.d_kind, self.d_cell, self.d_cell_start, g.nx, g.nz,
             g.period, k.h, k.mass, self.alpha_d, self.gc_theta, self.gc == 2, self.gc_taper,

@@ -38,6 +38,11 @@ SCENES = (
      ["tank.length=0.69", "parts.standing_wave.wavelength=0.69", "tank.periodic=true",
       "physics.gradient_correction=0.5", "physics.hydrostatic_split=true",
       "probes.gauges=[]"]),
+    # the correction from the pair pass's sums (correction_lag) with shifting
+    ("config/scenes/standing_wave.yaml", 0.0345,
+     ["tank.length=0.69", "parts.standing_wave.wavelength=0.69", "tank.periodic=true",
+      "physics.gradient_correction=0.5", "physics.correction_lag=true",
+      "physics.shifting=0.05", "probes.gauges=[]"]),
     # the current generator's hooks (buffer pressure, lid) and the packing relaxation
     ("config/scenes/current_alone.yaml", 0.04,
      ["parts.current.buffer_pressure=wave", "parts.current.rigid_lid=true",
