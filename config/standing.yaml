@@ -2,7 +2,8 @@
 # standing wave in a basin periodic in x, one wavelength long, with no side walls, its start
 # disordered by +- 0.2 dp as the tank's particles are. Each scheme at its spacings (the
 # decay's order in dp: the scene's at 0.02, 0.01, 0.005 m, shifting and the correction with
-# shifting at 0.02 and 0.01 m, shifting every 4 steps at both), on the ordered start as the check for growth, and the
+# shifting at 0.02 and 0.01 m, shifting every 4 steps and the correction from the pair pass's
+# sums (θ = 0.5, 0.7) at both), on the ordered start as the check for growth, and the
 # hydrostatic residue's test: the depth at a fixed wavelength and the amplitude
 # (docs/notes/standing-wave-decay.md).
 # `snakemake --cores 2 publish --configfile config/standing.yaml`
@@ -27,6 +28,11 @@ scenes:
   standing_shift4: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: 'shifting every 4 steps', set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, physics.shifting_every=4]}
   standing_gc: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: 'correction θ = 0.5, shifting', set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, physics.gradient_correction=0.5]}
   standing_gc_ordered: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: 'correction θ = 0.5, shifting', term: ordered start, set: [tank.periodic=true, physics.shifting=0.05, physics.gradient_correction=0.5]}
+  standing_gclag_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'correction θ = 0.5 from the pair pass, shifting', set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, physics.gradient_correction=0.5, physics.correction_lag=true]}
+  standing_gclag: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: 'correction θ = 0.5 from the pair pass, shifting', set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, physics.gradient_correction=0.5, physics.correction_lag=true]}
+  standing_gc7lag_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'correction θ = 0.7 from the pair pass, shifting', set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, physics.gradient_correction=0.7, physics.correction_lag=true]}
+  standing_gc7lag: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: 'correction θ = 0.7 from the pair pass, shifting', set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, physics.gradient_correction=0.7, physics.correction_lag=true]}
+  standing_gc7lag_ordered: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: 'correction θ = 0.7 from the pair pass, shifting', term: ordered start, set: [tank.periodic=true, physics.shifting=0.05, physics.gradient_correction=0.7, physics.correction_lag=true]}
   standing_dp0005: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.005, set: [tank.periodic=true, fluid.jitter=0.2]}
   standing_shift_a05_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'shifting', term: amplitude 0.585 cm, set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, parts.standing_wave.amplitude=0.00585]}
   standing_shift_a20_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'shifting', term: amplitude 2.34 cm, set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, parts.standing_wave.amplitude=0.0234]}
