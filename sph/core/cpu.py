@@ -45,8 +45,9 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
     # shifting's sums (physics.shift_sums_at) in the same pass, each pair's both sides, the
     # particle's own term in C added at the end
     shifted = SHIFTED and ss.shape[0] > 1  # noqa: F821
-    # and the correction matrix's (physics.correction_lag), both sides of each pair too
-    lagm = shifted and ss.shape[1] > 9
+    # and the correction matrix's (physics.correction_lag, a corrected build's), both sides of
+    # each pair too
+    lagm = CORRECTED and shifted and ss.shape[1] > 9  # noqa: F821
     for i in prange(n):
         for m in range(6):
             acc[i, m] = 0.0

@@ -274,8 +274,9 @@ def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start,
     smu = 0.0
     sdd = 0.0
     shifted = SHIFTED and ss.shape[0] > 1
-    # the correction matrix's sums too (physics.correction_lag): the next step's rows
-    lagm = shifted and ss.shape[1] > 9
+    # the correction matrix's sums too (physics.correction_lag): the next step's rows; only a
+    # corrected build compiles them, so shifting's pair pass keeps its registers
+    lagm = CORRECTED and shifted and ss.shape[1] > 9
     smxx = 0.0
     smxz = 0.0
     smzz = 0.0
