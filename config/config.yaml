@@ -236,6 +236,8 @@ scenes:
   standing_gc7lag_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'correction θ = 0.7 from the pair pass, shifting', set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, physics.gradient_correction=0.7, physics.correction_lag=true]}
   standing_gc7lag: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: 'correction θ = 0.7 from the pair pass, shifting', set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, physics.gradient_correction=0.7, physics.correction_lag=true]}
   standing_gc7lag_ordered: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: 'correction θ = 0.7 from the pair pass, shifting', term: ordered start, set: [tank.periodic=true, physics.shifting=0.05, physics.gradient_correction=0.7, physics.correction_lag=true]}
+  standing_gclag_noshift_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'correction θ = 0.5 from the pair pass, no shifting', set: [tank.periodic=true, fluid.jitter=0.2, physics.gradient_correction=0.5, physics.correction_lag=true]}
+  standing_gc7lag_noshift_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'correction θ = 0.7 from the pair pass, no shifting', set: [tank.periodic=true, fluid.jitter=0.2, physics.gradient_correction=0.7, physics.correction_lag=true]}
   standing_dp0005: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.005, set: [tank.periodic=true, fluid.jitter=0.2]}
   standing_shift_a05_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'shifting', term: amplitude 0.585 cm, set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, parts.standing_wave.amplitude=0.00585]}
   standing_shift_a20_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'shifting', term: amplitude 2.34 cm, set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, parts.standing_wave.amplitude=0.0234]}
@@ -243,6 +245,7 @@ scenes:
   wave_alone_h25: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01}
   wave_alone_shift: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.shifting=0.05]}
   wave_alone_gc_shift: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.shifting=0.05, physics.gradient_correction=0.5]}
+  wave_alone_gc7lag_shift: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.shifting=0.05, physics.gradient_correction=0.7, physics.correction_lag=true]}
   wave_alone_h20: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.h_over_dp=2.0]}
   wave_alone_h17: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.h_over_dp=1.7]}
   # the three wave scenes at dp = 0.02 m: the scene's scheme, shifting, the correction with shifting

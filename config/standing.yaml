@@ -3,9 +3,9 @@
 # disordered by +- 0.2 dp as the tank's particles are. Each scheme at its spacings (the
 # decay's order in dp: the scene's at 0.02, 0.01, 0.005 m, shifting and the correction with
 # shifting at 0.02 and 0.01 m, shifting every 4 steps and the correction from the pair pass's
-# sums (θ = 0.5, 0.7) at both), on the ordered start as the check for growth, and the
-# hydrostatic residue's test: the depth at a fixed wavelength and the amplitude
-# (docs/notes/standing-wave-decay.md).
+# sums (θ = 0.5, 0.7) at both, and without shifting at 0.02 m), on the ordered start as the
+# check for growth, and the hydrostatic residue's test: the depth at a fixed wavelength and
+# the amplitude (docs/notes/standing-wave-decay.md).
 # `snakemake --cores 2 publish --configfile config/standing.yaml`
 results: results/standing
 threads: 2
@@ -33,6 +33,8 @@ scenes:
   standing_gc7lag_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'correction θ = 0.7 from the pair pass, shifting', set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, physics.gradient_correction=0.7, physics.correction_lag=true]}
   standing_gc7lag: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: 'correction θ = 0.7 from the pair pass, shifting', set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, physics.gradient_correction=0.7, physics.correction_lag=true]}
   standing_gc7lag_ordered: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.01, scheme: 'correction θ = 0.7 from the pair pass, shifting', term: ordered start, set: [tank.periodic=true, physics.shifting=0.05, physics.gradient_correction=0.7, physics.correction_lag=true]}
+  standing_gclag_noshift_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'correction θ = 0.5 from the pair pass, no shifting', set: [tank.periodic=true, fluid.jitter=0.2, physics.gradient_correction=0.5, physics.correction_lag=true]}
+  standing_gc7lag_noshift_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'correction θ = 0.7 from the pair pass, no shifting', set: [tank.periodic=true, fluid.jitter=0.2, physics.gradient_correction=0.7, physics.correction_lag=true]}
   standing_dp0005: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.005, set: [tank.periodic=true, fluid.jitter=0.2]}
   standing_shift_a05_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'shifting', term: amplitude 0.585 cm, set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, parts.standing_wave.amplitude=0.00585]}
   standing_shift_a20_dp002: {scene: config/scenes/standing_wave.yaml, analysis: standing, dp: 0.02, scheme: 'shifting', term: amplitude 2.34 cm, set: [tank.periodic=true, fluid.jitter=0.2, physics.shifting=0.05, parts.standing_wave.amplitude=0.0234]}
