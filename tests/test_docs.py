@@ -260,3 +260,38 @@ def test_the_speed_error_block_marks_each_scenes_default_and_its_front():
     from sph.analysis.convergence import pareto_front
     toy = pd.DataFrame({"cost": [2.0, 1.0, 3.0, 4.0], "error": [0.06, 0.05, 0.03, 0.01]})
     assert list(pareto_front(toy).index) == [1, 2, 3]     # 2.0 is both dearer and worse than 1.0
+
+
+def test_a_publication_names_its_schemes_from_its_manifest_after_the_config_moves_on(tmp_path):
+    """copy() records each run's config entry in MANIFEST.json, and the speed-error rows take
+    the scheme from there: a run dropped from (or changed in) the config since keeps the
+    scheme it was run with."""
+    import json
+
+    import yaml
+    sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+    import publish
+    res = tmp_path / "results"
+    (res / "runs" / "r_shift").mkdir(parents=True)
+    (res / "runs" / "r_shift" / "summary.json").write_text(json.dumps(
+        {"sph_source_hash": "aaaa", "dp_m": 0.02, "wall_seconds": 10.0, "threads": 2,
+         "simulated_time_s": 5.0}))
+    (res / "tables").mkdir()
+    pd_row = "run,kind,dp_m,scene,error,error_name,wall_s_per_simulated_s,particle_steps_per_s\n" \
+             "r_shift,wave,0.02,wave_alone,0.05,x,2.0,1e6\n"
+    (res / "tables" / "speed_error.csv").write_text(pd_row)
+    cfg = tmp_path / "front.yaml"
+    cfg.write_text(yaml.safe_dump({"scenes": {"r_shift": {
+        "scene": "config/scenes/wave_alone.yaml", "dp": 0.02,
+        "set": ["physics.shifting=0.05"]}}}))
+    dest = tmp_path / "pub" / "front"
+    publish.copy(res, dest, cfg)
+    man = json.loads((dest / "MANIFEST.json").read_text())
+    assert man["runs"]["r_shift"]["set"] == ["physics.shifting=0.05"]
+    cfg.write_text(yaml.safe_dump({"scenes": {}}))     # the config moves on
+    df = publish.speed_error_runs(folders=(dest,))
+    assert list(df.scheme) == ["physics.shifting=0.05"]
+    # a manifest without the entries (older publications) falls back to the config: none now
+    del man["runs"]["r_shift"]["scene_file"]
+    (dest / "MANIFEST.json").write_text(json.dumps(man))
+    assert list(publish.speed_error_runs(folders=(dest,)).scheme) == ["the scene's"]

@@ -85,14 +85,20 @@ def copy(results: Path, dest: Path, config: Path, note: str = "") -> dict:
     summaries = sorted((results / "runs").glob("*/summary.json"))
     if not summaries:
         raise SystemExit(f"publish: no runs under {results}/runs")
+    # each run's entry of the config as it was run (its scene file and overrides), so that
+    # the publication names its schemes after the config has moved on
+    entries = yaml.safe_load(Path(config).read_text()).get("scenes") or {} \
+        if Path(config).is_file() else {}
     runs = {}
     for s in summaries:
         d = json.loads(s.read_text())
+        entry = entries.get(s.parent.name) or {}
         runs[s.parent.name] = {
             "engine": d.get("sph_source_hash"), "dp_m": d.get("dp_m"),
             "particles": d.get("particles"), "steps": d.get("steps"),
             "simulated_s": d.get("simulated_time_s"), "wall_s": d.get("wall_seconds"),
-            "threads": d.get("threads")}
+            "threads": d.get("threads"),
+            "scene_file": entry.get("scene"), "set": list(entry.get("set") or [])}
     engines = sorted({r["engine"] for r in runs.values()})
     if len(engines) != 1:
         raise SystemExit(f"publish: the runs under {results} come from {len(engines)} engines "
@@ -690,7 +696,10 @@ def speed_error_runs(folders=(TIER, CONVERGENCE, CFL, FRONT)) -> pd.DataFrame:
         cpu = man.get("machine", {}).get("cpu") or "CPU not recorded"
         for _, r in se[se.kind == "wave"].iterrows():
             run = man["runs"].get(r.run, {})
-            entry = scenes.get(r.run, {})
+            # the entry the run was made from: the manifest's (publications since it records
+            # them), else the config's as it is now
+            entry = ({"scene": run["scene_file"], "set": run.get("set") or []}
+                     if run.get("scene_file") else scenes.get(r.run, {}))
             # h/dp is an axis of its own (the point's label), not a scheme (its marker): the
             # run's value as the scene file, its overrides and the schema's default give it
             sf = ROOT / entry.get("scene", f"config/scenes/{r.scene}.yaml")
