@@ -48,3 +48,13 @@ def test_jitter_raises_the_residue_with_its_size():
 def test_no_snapshot_in_the_window_is_refused():
     with pytest.raises(ValueError, match="no snapshot"):
         particle_disorder(_snapshots(0.0), 5.0, 6.0, [0.2, 0.8])
+
+
+def test_the_kernel_is_the_engines():
+    from sph.analysis.disorder import _kernel
+    from sph.core.kernel import alpha_d, wendland_f, wendland_w
+    h = 0.025
+    q = np.linspace(0.0, 1.999, 41)
+    W, F = _kernel(q, h, alpha_d(h))
+    np.testing.assert_allclose(W, [wendland_w(v, alpha_d(h)) for v in q], rtol=1e-14, atol=0)
+    np.testing.assert_allclose(F, [wendland_f(v, alpha_d(h), h) for v in q], rtol=1e-14, atol=0)

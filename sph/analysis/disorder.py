@@ -4,7 +4,8 @@ For each interior fluid particle (2h above z = 0 and 2h below the local free sur
 that its kernel is complete), over the snapshots between t0 and t1:
 
 - the kernel sum C_i = sum_j V_j W_ij (self included), V_j = m / rho_j;
-- the zero-order gradient residue h |sum_j V_j grad_i W_ij|, which is 0 on a lattice and
+- the zero-order gradient residue h |sum_j V_j grad_i W_ij| (h |grad C| of shifting's
+  sums, sph/core/shifting.py), which is 0 on a lattice and
   what the pressure sum multiplies by p_i on disordered particles (docs/method.md,
   hydrostatic split).
 
@@ -14,23 +15,24 @@ where the arrangement is worse than in the still reach (docs/notes/wave-current-
 from __future__ import annotations
 
 import json
-import math
 
 import numpy as np
 from scipy.spatial import cKDTree
 
 from ..core import kinds
+from ..core.kernel import alpha_d
 
 
-def _seconds(t) -> float:
-    if np.issubdtype(np.asarray(t).dtype, np.datetime64):
-        return float((t - np.datetime64(0, "ns")) / np.timedelta64(1, "s"))
-    return float(t)
+def _kernel(q, h, ad):
+    """The engine's Wendland C2 (sph/core/physics.py, kernel_w and kernel_f) on arrays of
+    q < 2: W and F, grad_i W_ij = r_ij F."""
+    a = 1.0 - q / 2.0
+    return ad * a ** 4 * (2.0 * q + 1.0), -5.0 * ad / (h * h) * a ** 3
 
 
 def snapshot_disorder(x, z, rho, fluid, dp, h, rho0):
     """C and the residue of the interior fluid of one snapshot: (index, C, residue)."""
-    ad = 7.0 / (4.0 * math.pi * h * h)
+    ad = alpha_d(h)
     ok = np.isfinite(x) & np.isfinite(z)
     V = np.where(ok, rho0 * dp * dp / np.where(ok, rho, 1.0), 0.0)
     idx = np.flatnonzero(ok)
@@ -39,8 +41,7 @@ def snapshot_disorder(x, z, rho, fluid, dp, h, rho0):
     a, b = idx[pairs[:, 0]], idx[pairs[:, 1]]
     dx, dz = x[a] - x[b], z[a] - z[b]
     q = np.hypot(dx, dz) / h
-    W = ad * (1.0 - q / 2.0) ** 4 * (2.0 * q + 1.0)
-    F = -5.0 * ad / (h * h) * (1.0 - q / 2.0) ** 3   # grad_a W_ab = r_ab F
+    W, F = _kernel(q, h, ad)
     n = x.size
     C = V * ad + np.bincount(a, V[b] * W, n) + np.bincount(b, V[a] * W, n)
     gx = np.bincount(a, V[b] * F * dx, n) - np.bincount(b, V[a] * F * dx, n)
@@ -61,7 +62,8 @@ def snapshot_disorder(x, z, rho, fluid, dp, h, rho0):
 
 def particle_disorder(ds, t0, t1, edges):
     """C and the residue of the interior fluid in the x bins ``edges`` [m], over the
-    snapshots of ``ds`` (a run's particles.nc) from t0 to t1 [s]: one dict a bin with
+    snapshots of ``ds`` (a run's particles.nc, read with ``sph.analysis.open_dataset``: time
+    in simulated seconds) from t0 to t1 [s]: one dict a bin with
     x0, x1, n (particle-snapshots), C_mean, C_std and residue_rms."""
     cfg = json.loads(ds.attrs["scene_config_json"])
     dp = float(cfg["resolution"]["dp"])
@@ -69,8 +71,7 @@ def particle_disorder(ds, t0, t1, edges):
     rho0 = float(cfg["physics"]["rho0"])
     edges = np.asarray(edges, dtype=float)
     Cs, Rs, bins = [], [], []
-    times = [_seconds(t) for t in ds.time.values]
-    for it, t in enumerate(times):
+    for it, t in enumerate(np.asarray(ds.time.values, dtype=float)):
         if t < t0 or t > t1:
             continue
         x, z = ds.x.values[:, it], ds.z.values[:, it]
