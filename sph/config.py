@@ -82,10 +82,11 @@ SCHEMA = Dict({
                                      ">= 0.98 and det M >= 0.05, else 0) or taper (det M / "
                                      "(det M + 0.3))"),
         "correction_lag": Bool(False,
-                               doc="the correction's M and kernel sum from the last step's "
-                                   "pair pass (one drift old) in place of the correction's "
-                                   "own neighbour pass; needs gradient_correction > 0 "
-                                   "(docs/method.md, gradient correction)"),
+                               doc="the correction's M and kernel sum from the last pair "
+                                   "pass that took shifting's sums (up to shifting_every "
+                                   "steps old) in place of the correction's own neighbour "
+                                   "pass; needs gradient_correction > 0 (docs/method.md, "
+                                   "gradient correction)"),
         "hydrostatic_split": Bool(False,
                                   doc="the pair sum of the pressure gradient on p - p_h(z), "
                                       "p_h from the still level, with the exact -grad p_h / "

@@ -134,7 +134,8 @@ class Simulation:
         # rows after each EOS (core/physics.py, correction_at); none with both off
         self.gc_theta = float(ph.get("gradient_correction", 0.0))
         self.gc = 0 if self.gc_theta == 0 else (2 if ph.get("correction_form") == "mean" else 1)
-        # physics.correction_lag: the pair pass sums M too (four more columns), every step
+        # physics.correction_lag: the pair pass sums M too (four more columns) on the steps
+        # it takes shifting's sums (sums_due); the correction reads the last ones each step
         self.gc_lag = bool(ph.get("correction_lag")) and self.gc > 0
         width = 13 if self.gc_lag else 9
         self._shift_sums = np.zeros((n, width)) if (self.shifting > 0 or self.gc_lag) else None
@@ -242,9 +243,13 @@ class Simulation:
         return self.shifting > 0 and self.step > 0 and self.step % self.shifting_every == 0
 
     def sums_due(self):
-        """Whether this step's pair pass takes shifting's sums: the next step shifts, or
-        corrects from them (every step with physics.correction_lag)."""
-        return self.gc_lag or (self.shifting > 0 and (self.step + 1) % self.shifting_every == 0)
+        """Whether this step's pair pass takes shifting's sums: the next step shifts. With
+        physics.correction_lag also step 0 and, shifting off, every shifting_every-th step:
+        the correction's rows come from the last sums taken, up to shifting_every steps old."""
+        due = (self.step + 1) % self.shifting_every == 0
+        if self.gc_lag:
+            return self.step == 0 or due
+        return self.shifting > 0 and due
 
     def eos(self):
         equation_of_state(self.S[4], self.k.rho0, self.k.c0, self.gz, self.p, self.cs, self.pr,

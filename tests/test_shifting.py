@@ -169,3 +169,46 @@ def test_shifting_every_out_of_range_is_refused(value):
     from sph.config import ConfigError
     with pytest.raises(ConfigError, match="shifting_every"):
         load_scene(SCENE, ["physics.shifting=0.05", f"physics.shifting_every={value}"])
+
+
+def test_the_lagged_correction_takes_its_sums_with_shiftings_and_keeps_them_between():
+    """physics.correction_lag with physics.shifting_every = 4: the pair pass takes the sums
+    (M_i with shifting's) on step 0 and on the steps before a shift only; every step's rows
+    come from the last sums, so between them the rows drift from the fresh pass's: more than
+    sums one step old (a median of 2.5e-5 at dp = 0.02 m), far less than a wrong row."""
+    import sph.solver
+    sets = ("fluid.jitter=0.2", "physics.shifting=0.05", "physics.shifting_every=4",
+            "physics.gradient_correction=0.7", "physics.correction_lag=true")
+    sim = Simulation(load_scene("config/scenes/standing_wave.yaml",
+                                ["resolution.dp=0.02", "tank.periodic=true", *sets]))
+    summed = []
+    old = sph.solver.family_for
+
+    def spy(*a):
+        if a[3]:
+            summed.append(sim.step)
+        return old(*a)
+    sph.solver.family_for = spy
+    stale = []
+    try:
+        for _ in range(11):
+            sim.sort()
+            e = sim.advance()
+            if sim.step in (3, 7):   # rows from sums 3 (and 4) steps old against fresh ones
+                lagged = sim._corr.copy()
+                sim.gc_lag = False
+                sim.correct()
+                sim.gc_lag = True
+                eye = np.array([1.0, 0.0, 1.0])   # rows corrected in both (fluid, full kernel)
+                on = ((sim.kind == kinds.FLUID) & (np.abs(lagged[:, :3] - eye).sum(1) > 0)
+                      & (np.abs(sim._corr[:, :3] - eye).sum(1) > 0))
+                assert on.sum() > 300
+                stale.append(np.abs(lagged[on, :3] - sim._corr[on, :3]))
+                sim._corr[:] = lagged
+            sim.integrate(e)
+    finally:
+        sph.solver.family_for = old
+    assert summed == [0, 3, 7]
+    d = np.concatenate([s.ravel() for s in stale])
+    assert 1e-4 < np.median(d) < 5e-3, np.median(d)   # sums one step old: 2.5e-5
+    assert np.percentile(d, 99) < 0.05

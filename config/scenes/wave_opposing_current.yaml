@@ -11,9 +11,13 @@ physics:
   h_over_dp: 2.5          # more neighbours, less wave decay (docs/method.md, smoothing length)
   cfl: 0.4               # twice the default step: 0.5 moves H at 3L by over 0.5 points; 0.2 coarser than dp 0.02 m (docs/notes/step-cost.md)
   delta: 0.1
-  alpha: 0.001            # the waves' decay along the tank is mostly this viscosity (docs/notes/paddle-face-gauge.md)
+  alpha: 0.0005           # half the viscosity the plain scheme needs: the correction keeps the particles stable (docs/notes/scheme-front.md)
   wall_viscosity: 0.0     # free-slip walls: no boundary layer under the current (docs/method.md, viscosity and walls)
   eps: 0.0                # no XSPH: it compacts long runs (docs/method.md, XSPH)
+  shifting: 0.05          # particle shifting evens the disordered particles out (docs/method.md, particle shifting)
+  shifting_every: 8       # a shift every 8 steps: most of its gain at a fraction of its cost (docs/notes/scheme-front.md)
+  gradient_correction: 0.7   # partial kernel gradient correction: the decay along the tank halved (docs/notes/scheme-front.md)
+  correction_lag: true    # the correction's sums from shifting's pair pass, no pass of its own (docs/method.md, gradient correction)
   packing_tau: 1.0        # packing relaxation, interior (docs/method.md, packing relaxation)
   packing_surface_tau: 1.0   # packing relaxation, surface rows (docs/method.md, packing relaxation)
 
