@@ -42,6 +42,7 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
     xsph = eps != 0.0   # with eps = 0 the XSPH sums are zero: skip them
     # corr is read only when not plain; a build without CORRECTED compiles the plain terms
     plain = not CORRECTED or (gc == 0 and rho_g == 0.0)  # noqa: F821
+    split = rho_g > 0.0   # the hydrostatic split's rows read only with it on
     # shifting's sums (physics.shift_sums_at) in the same pass, each pair's both sides, the
     # particle's own term in C added at the end
     shifted = SHIFTED and ss.shape[0] > 1  # noqa: F821
@@ -78,6 +79,10 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
                         wi = ki == WALL or ki == PADDLE  # noqa: F821
                         xi, zi, ui, wvi, uci, wci, rhoi, rhoif, pri, ci, hqi = receiver(  # noqa: F821
                             i, x, z, u, w, rho, pr, cs, hq, xsu, xsw)
+                        if plain:
+                            row_i = (F(0.0), F(0.0), F(0.0), F(0.0), F(0.0))  # noqa: F821
+                        else:
+                            row_i = corrected_row(i, corr, split)  # noqa: F821
                         iri = F(irho[i])  # noqa: F821
                         sax = 0.0
                         saz = 0.0
@@ -212,8 +217,8 @@ def compute_rates_sym(x, z, u, w, rho, pr, cs, irho, hq, kind, cell_start, nx, n
                                         vis = viscous_pi(a_ij, ci, F(cs[j]), rhoif,  # noqa: F821
                                                          F(rho[j]), mu)  # noqa: F821
                                     cont, contj, fx, fz, fxj, fzj = corrected_terms(  # noqa: F821
-                                        i, j, pri, F(pr[j]), vis, cu, cw, f * dx, f * dz,  # noqa: F821
-                                        corr, gc, fj)
+                                        row_i, j, pri, F(pr[j]), vis, cu, cw, f * dx,  # noqa: F821
+                                        f * dz, corr, gc, split, fj)
                                     if ti:
                                         sdr += cont
                                     if tj:

@@ -169,18 +169,32 @@ def pair_matrix(bi0, bi1, bi2, bj0, bj1, bj2, pi_, pj_, mean_form):
 
 
 
-def corrected_terms(i, j, pri, prj, vis, cu, cw, gxk, gzk, corr, gc, need_j):
-    """A pair's continuity and pressure terms with the correction pass's rows ``corr``:
-    (cont_i, cont_j, fx_i, fz_i, fx_j, fz_j), cont the continuity sum's term and f the
-    pressure-plus-viscous vector subtracted from i's sum (added to j's). The split's
-    pressures are the receiver's: p - s p_h with s of the particle that takes the term.
+def corrected_row(i, corr, split):
+    """The receiver's side of the correction pass's rows, read once for all its pairs:
+    (B_i xx, xz, zz, s_i, p_h,i); s_i and p_h,i zero without the hydrostatic split."""
+    if split:
+        return F(corr[i, 0]), F(corr[i, 1]), F(corr[i, 2]), F(corr[i, 3]), F(corr[i, 4])
+    return F(corr[i, 0]), F(corr[i, 1]), F(corr[i, 2]), F(0.0), F(0.0)
+
+
+def corrected_terms(row_i, j, pri, prj, vis, cu, cw, gxk, gzk, corr, gc, split, need_j):
+    """A pair's continuity and pressure terms with the correction pass's rows ``corr``
+    (``row_i``: the receiver's, corrected_row): (cont_i, cont_j, fx_i, fz_i, fx_j, fz_j),
+    cont the continuity sum's term and f the pressure-plus-viscous vector subtracted from
+    i's sum (added to j's). With ``split`` (the hydrostatic split on) the split's pressures
+    are the receiver's: p - s p_h with s of the particle that takes the term.
     ``vis``: Monaghan's Pi_ij (0 for a receding pair); gxk, gzk: grad_i W_ij."""
-    si = F(corr[i, 3])
-    sj = F(corr[j, 3])
-    hi = F(corr[i, 4])
-    hj = F(corr[j, 4])
-    pii = pri - si * hi
-    pji = prj - si * hj
+    bi0, bi1, bi2, si, hi = row_i
+    if split:
+        sj = F(corr[j, 3])
+        hj = F(corr[j, 4])
+        pii = pri - si * hi
+        pji = prj - si * hj
+    else:
+        sj = si
+        hj = F(0.0)
+        pii = pri
+        pji = prj
     if gc == 0:
         cont = cu * gxk + cw * gzk
         a = pii + pji - vis
@@ -191,9 +205,6 @@ def corrected_terms(i, j, pri, prj, vis, cu, cw, gxk, gzk, corr, gc, need_j):
         b = (pri - sj * hi) + (prj - sj * hj) - vis
         return cont, cont, fxi, fzi, b * gxk, b * gzk
     mean_form = gc == 2
-    bi0 = F(corr[i, 0])
-    bi1 = F(corr[i, 1])
-    bi2 = F(corr[i, 2])
     bj0 = F(corr[j, 0])
     bj1 = F(corr[j, 1])
     bj2 = F(corr[j, 2])
@@ -266,6 +277,11 @@ def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start,
     xi, zi, ui, wi, uci, wci, rhoi, rhoif, pri, ci, hqi = receiver(i, x, z, u, w, rho, pr, cs,
                                                                    hq, xsu, xsw)
     plain = not CORRECTED or (gc == 0 and rho_g == 0.0)
+    split = rho_g > 0.0
+    if plain:
+        row_i = (F(0.0), F(0.0), F(0.0), F(0.0), F(0.0))
+    else:
+        row_i = corrected_row(i, corr, split)
     sax = 0.0
     saz = 0.0
     sdr = 0.0
@@ -353,8 +369,8 @@ def fluid_rates_at(i, x, z, u, w, rho, pr, cs, irho, hq, kind, cell, cell_start,
                 else:
                     cu = du
                     cw = dw
-                cont, _, fx, fz, _, _ = corrected_terms(i, j, pri, F(pr[j]), vis, cu, cw,
-                                                        f * dx, f * dz, corr, gc, False)
+                cont, _, fx, fz, _, _ = corrected_terms(row_i, j, pri, F(pr[j]), vis, cu, cw,
+                                                        f * dx, f * dz, corr, gc, split, False)
                 sdr += cont
                 sax -= fx
                 saz -= fz
