@@ -288,10 +288,49 @@ def test_a_publication_names_its_schemes_from_its_manifest_after_the_config_move
     publish.copy(res, dest, cfg)
     man = json.loads((dest / "MANIFEST.json").read_text())
     assert man["runs"]["r_shift"]["set"] == ["physics.shifting=0.05"]
+    assert man["runs"]["r_shift"]["scheme"] is None        # no probes.nc to read it from
     cfg.write_text(yaml.safe_dump({"scenes": {}}))     # the config moves on
     df = publish.speed_error_runs(folders=(dest,))
-    assert list(df.scheme) == ["physics.shifting=0.05"]
+    # no recorded scheme: the plain wave scheme with the run's overrides
+    assert list(df.scheme) == ["shifting, α = 0.001"]
     # a manifest without the entries (older publications) falls back to the config: none now
     del man["runs"]["r_shift"]["scene_file"]
     (dest / "MANIFEST.json").write_text(json.dumps(man))
-    assert list(publish.speed_error_runs(folders=(dest,)).scheme) == ["the scene's"]
+    assert list(publish.speed_error_runs(folders=(dest,)).scheme) == ["plain, α = 0.001"]
+
+
+def test_a_publication_records_each_runs_scheme_from_its_probes(tmp_path):
+    """copy() reads the resolved scene each run's probes.nc records and keeps its scheme
+    keys in MANIFEST.json, so the label names what ran, whatever the scene file says now."""
+    import json
+
+    import netCDF4
+    import yaml
+    sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+    import publish
+    from sph.config import load_scene
+    res = tmp_path / "results"
+    run = res / "runs" / "r"
+    run.mkdir(parents=True)
+    (run / "summary.json").write_text(json.dumps(
+        {"sph_source_hash": "aaaa", "dp_m": 0.02, "wall_seconds": 10.0, "threads": 2,
+         "simulated_time_s": 5.0}))
+    cfg = load_scene("config/scenes/wave_alone.yaml", ["physics.shifting_every=4"])
+    with netCDF4.Dataset(run / "probes.nc", "w") as ds:
+        ds.setncattr("scene_config_json", json.dumps(cfg))
+    (res / "tables").mkdir()
+    (res / "tables" / "speed_error.csv").write_text(
+        "run,kind,dp_m,scene,error,error_name,wall_s_per_simulated_s,particle_steps_per_s\n"
+        "r,wave,0.02,wave_alone,0.05,x,2.0,1e6\n")
+    conf = tmp_path / "c.yaml"
+    conf.write_text(yaml.safe_dump({"scenes": {}}))
+    dest = tmp_path / "pub"
+    publish.copy(res, dest, conf)
+    rec = json.loads((dest / "MANIFEST.json").read_text())["runs"]["r"]["scheme"]
+    assert rec["shifting_every"] == 4 and rec["gradient_correction"] == \
+        cfg["physics"]["gradient_correction"]
+    ph = cfg["physics"]
+    want = (f"shifting every 4, correction θ = {ph['gradient_correction']:g} from the pair "
+            f"pass, α = {ph['alpha']:g}")
+    assert list(publish.speed_error_runs(folders=(dest,)).scheme) == [want]
+    assert publish.scheme_label({"alpha": 0.01}) == "plain, α = 0.01"

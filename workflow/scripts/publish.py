@@ -79,6 +79,58 @@ def _relative(path) -> str:
         return str(path)
 
 
+# the physics keys that name a wave run's scheme (the speed-against-error figure's marker)
+SCHEME_KEYS = ("shifting", "shifting_every", "gradient_correction", "correction_lag",
+               "correction_form", "alpha", "hydrostatic_split", "wall_boundary")
+# the wave scenes' scheme before they took shifting and the lagged correction: the scheme of
+# a publication whose manifest does not record its runs' schemes (all of those predate it),
+# with the run's overrides on top
+PLAIN_WAVE_SCHEME = {"shifting": 0.0, "shifting_every": 1, "gradient_correction": 0.0,
+                     "correction_lag": False, "correction_form": "reverse", "alpha": 0.001,
+                     "hydrostatic_split": False, "wall_boundary": "dynamic"}
+
+
+def _run_scheme(run_dir: Path):
+    """The scheme keys a run ran with, from its probes.nc (the resolved scene it records);
+    None without one."""
+    f = Path(run_dir) / "probes.nc"
+    if not f.is_file():
+        return None
+    import netCDF4
+    with netCDF4.Dataset(f) as ds:
+        cfg = json.loads(ds.getncattr("scene_config_json"))
+    return {k: cfg["physics"][k] for k in SCHEME_KEYS if k in cfg["physics"]}
+
+
+def scheme_label(ph: dict) -> str:
+    """A scheme in words: what it adds to the plain pass, then its viscosity."""
+    parts = []
+    if ph.get("shifting", 0) > 0:
+        n = int(ph.get("shifting_every", 1))
+        parts.append("shifting" + (f" every {n}" if n > 1 else ""))
+    if ph.get("gradient_correction", 0) > 0:
+        parts.append(f"correction θ = {ph['gradient_correction']:g}"
+                     + (" from the pair pass" if ph.get("correction_lag") else "")
+                     + (", mean form" if ph.get("correction_form") == "mean" else ""))
+    if ph.get("hydrostatic_split"):
+        parts.append("hydrostatic split")
+    if ph.get("wall_boundary", "dynamic") != "dynamic":
+        parts.append(f"{ph['wall_boundary']} walls")
+    return ", ".join(parts or ["plain"]) + f", α = {ph.get('alpha', math.nan):g}"
+
+
+def _scheme_of(run: dict, sets) -> dict:
+    """A manifest run's scheme: recorded, or the plain wave scheme with its overrides."""
+    if run.get("scheme"):
+        return run["scheme"]
+    ph = dict(PLAIN_WAVE_SCHEME)
+    for kv in sets:
+        key, _, value = kv.partition("=")
+        if key.startswith("physics.") and key[8:] in ph:
+            ph[key[8:]] = yaml.safe_load(value)
+    return ph
+
+
 def copy(results: Path, dest: Path, config: Path, note: str = "") -> dict:
     """Copy RESULTS/tables and RESULTS/figures into DEST and write DEST/MANIFEST.json."""
     results, dest = Path(results), Path(dest)
@@ -98,7 +150,8 @@ def copy(results: Path, dest: Path, config: Path, note: str = "") -> dict:
             "particles": d.get("particles"), "steps": d.get("steps"),
             "simulated_s": d.get("simulated_time_s"), "wall_s": d.get("wall_seconds"),
             "threads": d.get("threads"),
-            "scene_file": entry.get("scene"), "set": list(entry.get("set") or [])}
+            "scene_file": entry.get("scene"), "set": list(entry.get("set") or []),
+            "scheme": _run_scheme(s.parent)}
     engines = sorted({r["engine"] for r in runs.values()})
     if len(engines) != 1:
         raise SystemExit(f"publish: the runs under {results} come from {len(engines)} engines "
@@ -370,9 +423,9 @@ STANDING_WHAT = ("the decay on a linear standing wave periodic in x, on a disord
                  "with shifting (0.02, 0.01 m), the other corrections and the hydrostatic "
                  "split (0.02 m), ordered starts, and the hydrostatic residue against the "
                  "depth and the amplitude")
-FRONT_WHAT = ("waves alone at dp = 0.01 m with shifting, with the partial gradient correction "
-              "and shifting, and at h = 1.7, 2.0 and 2.5 dp, and the three wave scenes at "
-              "dp = 0.02 m with the scene's scheme, shifting and the correction with shifting, "
+FRONT_WHAT = ("waves alone at dp = 0.01 m with the plain scheme (α = 0.001), with shifting, "
+              "with the partial gradient correction and shifting, and at h = 1.7, 2.0 and 2.5 dp, and the three wave scenes at "
+              "dp = 0.02 m with the plain scheme, shifting and the correction with shifting, "
               "one run at a time on one machine")
 # (the README's line says what each holds in fewer words than the validation page)
 OTHERS = [("resolution convergence", "", CONVERGENCE),
@@ -680,7 +733,8 @@ SPEED_FIGURE = ROOT / "docs" / "validation" / "speed_vs_error.png"
 def speed_error_runs(folders=(TIER, CONVERGENCE, CFL, FRONT)) -> pd.DataFrame:
     """Every published wave run of the tier, the convergence study and the time-step runs
     (the studies change the geometry, not the scheme or the spacing): its scene,
-    publication, spacing, scheme (the overrides its config makes; "the scene's" when none),
+    publication, spacing, scheme (in words, scheme_label: the one its manifest records, else
+    the plain wave scheme with the overrides its config makes),
     cost and error at 3L, and which run is the scene's default (the tier's). Cost is wall
     seconds per simulated second times the run's threads, so that the one-thread
     convergence runs and the two-thread tier share an axis (an upper bound for two threads,
@@ -710,7 +764,7 @@ def speed_error_runs(folders=(TIER, CONVERGENCE, CFL, FRONT)) -> pd.DataFrame:
             threads = int(run.get("threads") or 1)
             rows.append({"scene": r.scene, "run": r.run, "publication": folder.name,
                          "cpu": cpu, "dp_m": r.dp_m, "h_over_dp": h_over_dp,
-                         "scheme": " ".join(sets) if sets else "the scene's",
+                         "scheme": scheme_label(_scheme_of(run, sets)),
                          "threads": threads,
                          "cost": r.wall_s_per_simulated_s * threads, "error": r.error,
                          "default": folder == TIER and not sets and not h})
@@ -724,8 +778,8 @@ def figure_speed_error(df, out=SPEED_FIGURE):
     import matplotlib.pyplot as plt
     if df.empty:
         return None
-    schemes = sorted(df.scheme.unique(), key=lambda v: (v != "the scene's", v))
-    markers = dict(zip(schemes, "osD^v<>P"))
+    schemes = sorted(df.scheme.unique())
+    markers = {sch: "osD^v<>PXh"[i % 10] for i, sch in enumerate(schemes)}
     fig, axes = plt.subplots(1, len(WAVE_SCENES), figsize=(13, 4.4), sharey=True)
     norm = matplotlib.colors.LogNorm(vmin=df.dp_m.min() / 1.2, vmax=df.dp_m.max() * 1.2)
     for ax, scene in zip(axes, WAVE_SCENES):
