@@ -1,26 +1,35 @@
-# The speed-against-error front of the wave scenes: the schemes (shifting, the partial gradient
-# correction with shifting, θ = 0.5 from its own pass and θ = 0.7 from the pair pass's sums) and
-# the smoothing length h/dp at the tier's spacing and finer, each against the scene's own run
-# in the same publication on the same machine
-# (docs/notes/scheme-front.md). `snakemake --cores 2 publish --configfile config/front.yaml`
+# The speed-against-error front of the wave scenes, each row against the scene's own run in
+# the same publication on the same machine (docs/notes/scheme-front.md): the scheme (the
+# plain scheme the wave scenes ran before, α = 0.001; shifting every 8 steps alone; the
+# scenes' scheme, shifting every 8 steps with the correction θ = 0.7 from the pair pass's
+# sums and α = 0.0005, and the same with the sums every step and every 4 steps, and at
+# α = 0.001), and the smoothing length h/dp at the tier's spacing and finer. The published
+# front (docs/validation/front) ran an earlier version of this file; its MANIFEST.json names
+# the engine and each run's scheme. `snakemake --cores 2 publish --configfile config/front.yaml`
 results: results/front
 threads: 2
 scenes:
-  wave_alone_h25: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01}
-  wave_alone_shift: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.shifting=0.05]}
-  wave_alone_gc_shift: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.shifting=0.05, physics.gradient_correction=0.5]}
-  wave_alone_gc7lag_shift: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.shifting=0.05, physics.gradient_correction=0.7, physics.correction_lag=true]}
-  wave_alone_h20: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.h_over_dp=2.0]}
-  wave_alone_h17: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.h_over_dp=1.7]}
-  # the three wave scenes at dp = 0.02 m: the scene's scheme, shifting, the correction with shifting
-  wave_alone_front_dp002: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.02}
-  wave_alone_shift_dp002: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.02, set: [physics.shifting=0.05]}
-  wave_alone_gc_shift_dp002: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.02, set: [physics.shifting=0.05, physics.gradient_correction=0.5]}
-  wave_following_current_front_dp002: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.02}
-  wave_following_current_shift_dp002: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.02, set: [physics.shifting=0.05]}
-  wave_following_current_gc_shift_dp002: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.02, set: [physics.shifting=0.05, physics.gradient_correction=0.5]}
-  wave_opposing_current_front_dp002: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.02}
-  wave_opposing_current_shift_dp002: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.02, set: [physics.shifting=0.05]}
-  wave_opposing_current_gc_shift_dp002: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.02, set: [physics.shifting=0.05, physics.gradient_correction=0.5]}
+  # waves alone, dp = 0.01 m: the scheme's axis
+  front_wave_alone: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01}
+  front_wave_alone_plain: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.shifting=0, physics.shifting_every=1, physics.gradient_correction=0, physics.correction_lag=false, physics.alpha=0.001]}
+  front_wave_alone_shift8: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.gradient_correction=0, physics.correction_lag=false]}
+  front_wave_alone_every1: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.shifting_every=1]}
+  front_wave_alone_every4: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.shifting_every=4]}
+  front_wave_alone_a001: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.alpha=0.001]}
+  # waves alone, the smoothing length's axis at dp = 0.01 and 0.0075 m
+  front_wave_alone_h20: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.h_over_dp=2.0]}
+  front_wave_alone_h17: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.h_over_dp=1.7]}
+  front_wave_alone_dp0075: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.0075}
+  front_wave_alone_h20_dp0075: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.0075, set: [physics.h_over_dp=2.0]}
+  # the three wave scenes at dp = 0.02 m: the scenes' scheme and the plain one
+  front_wave_alone_dp002: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.02}
+  front_wave_alone_plain_dp002: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.02, set: [physics.shifting=0, physics.shifting_every=1, physics.gradient_correction=0, physics.correction_lag=false, physics.alpha=0.001]}
+  front_wave_following_current_dp002: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.02}
+  front_wave_following_current_plain_dp002: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.02, set: [physics.shifting=0, physics.shifting_every=1, physics.gradient_correction=0, physics.correction_lag=false, physics.alpha=0.001]}
+  front_wave_opposing_current_dp002: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.02}
+  front_wave_opposing_current_plain_dp002: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.02, set: [physics.shifting=0, physics.shifting_every=1, physics.gradient_correction=0, physics.correction_lag=false, physics.alpha=0.001]}
+  # the currents at dp = 0.01 m with the plain scheme (the scenes' own are the tier's)
+  front_wave_following_current_plain: {scene: config/scenes/wave_following_current.yaml, analysis: wave, dp: 0.01, set: [physics.shifting=0, physics.shifting_every=1, physics.gradient_correction=0, physics.correction_lag=false, physics.alpha=0.001]}
+  front_wave_opposing_current_plain: {scene: config/scenes/wave_opposing_current.yaml, analysis: wave, dp: 0.01, set: [physics.shifting=0, physics.shifting_every=1, physics.gradient_correction=0, physics.correction_lag=false, physics.alpha=0.001]}
 effective_region: {H_tol: 0.1}
 publish: docs/validation/front
