@@ -110,3 +110,31 @@ def test_harmonic_fit_slow_terms_take_a_drift_out_of_the_first_harmonic():
     assert 2 * abs(harmonic_fit(t, y2, W, slow_degree=2)[1][0]) == pytest.approx(0.016, rel=1e-9)
     with pytest.raises(ValueError, match="slow_degree"):
         harmonic_fit(t, y, W, slow_degree=-1)
+
+
+def test_velocity_stats_reads_an_empty_phase_bin_across_its_neighbours():
+    """Samples locked to the period (40 a period, T = 1 s) with the phase on a bin edge
+    can leave a bin empty: the crest and trough are read across it, not lost, and equal
+    the full sampling's where every bin is filled."""
+    from sph.analysis.waves import phase_profile
+    t = np.arange(0, 20, 0.025)
+    eta = 0.0117 * np.cos(W * t - 0.3)
+    u = 0.08 + 0.05 * np.cos(W * t - 0.3) + 0.005 * np.cos(2 * (W * t - 0.3))
+    full = velocity_stats(t, u, eta, W, 5.0, 15.0)
+    _, prof = phase_profile(t, u, eta, W, 5.0, 15.0)
+    assert np.all(np.isfinite(prof))
+    ph = np.mod(W * t - 0.3, 2 * np.pi)
+    keep = ~((ph > 2 * np.pi * 3 / 40) & (ph < 2 * np.pi * 4 / 40))  # bin 3 emptied
+    _, prof_k = phase_profile(t[keep], u[keep], eta[keep], W, 5.0, 15.0)
+    assert np.isnan(prof_k).sum() == 1
+    s = velocity_stats(t[keep], u[keep], eta[keep], W, 5.0, 15.0)
+    assert s["crest"] == pytest.approx(full["crest"], abs=1e-9)   # bin 3 is not beside 0
+    assert s["trough"] == pytest.approx(full["trough"], abs=1e-9)
+    # the crest's own bin emptied: read across, within the profile's curvature
+    keep0 = ~(ph < 2 * np.pi / 40)
+    s0 = velocity_stats(t[keep0], u[keep0], eta[keep0], W, 5.0, 15.0)
+    assert np.isfinite(s0["crest"])
+    assert s0["crest"] == pytest.approx(0.08 + 0.05 + 0.005, abs=3e-3)
+    # under half the bins filled: no crest
+    half = ph < np.pi * 0.9
+    assert np.isnan(velocity_stats(t[half], u[half], eta[half], W, 5.0, 15.0)["crest"])

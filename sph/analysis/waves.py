@@ -149,9 +149,15 @@ def velocity_stats(t, u, eta_ref, omega, t0, t1, n_bins=40):
     m = (t >= t0) & (t <= t1)
     a0, B = harmonic_fit(t[m], np.asarray(u, float)[m], omega)
     centres, prof = phase_profile(t, u, eta_ref, omega, t0, t1, n_bins)
-    crest = np.interp(0.0, np.r_[centres - 2 * math.pi, centres],
-                      np.r_[prof, prof]) if np.all(np.isfinite(prof)) else np.nan
-    trough = np.interp(math.pi, centres, prof) if np.all(np.isfinite(prof)) else np.nan
+    # a bin the samples miss (a sampling locked to the period can leave one empty) is read
+    # across from its neighbours, periodically; under half the bins filled gives none
+    ok = np.isfinite(prof)
+    if ok.sum() >= n_bins // 2:
+        c, p = centres[ok], prof[ok]
+        cc, pp = np.r_[c - 2 * math.pi, c, c + 2 * math.pi], np.r_[p, p, p]
+        crest, trough = np.interp(0.0, cc, pp), np.interp(math.pi, cc, pp)
+    else:
+        crest = trough = np.nan
     return {"mean": a0, "crest": crest, "trough": trough, "amp1": abs(B[0]),
             "amp2": abs(B[1])}
 
