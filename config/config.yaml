@@ -249,7 +249,7 @@ scenes:
   front_wave_alone_every1: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.shifting_every=1]}
   front_wave_alone_every4: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.shifting_every=4]}
   front_wave_alone_a001: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.alpha=0.001]}
-  front_wave_alone_a0002: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.alpha=0.0002]}
+  front_wave_alone_a0005: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.alpha=0.0005]}
   # waves alone, the smoothing length's axis at dp = 0.01 and 0.0075 m
   front_wave_alone_h20: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.h_over_dp=2.0]}
   front_wave_alone_h17: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.h_over_dp=1.7]}

@@ -2,8 +2,8 @@
 # the same publication on the same machine (docs/notes/scheme-front.md): the scheme (the
 # plain scheme the wave scenes ran before, α = 0.001; shifting every 8 steps alone; the
 # scenes' scheme, shifting every 8 steps with the correction θ = 0.7 from the pair pass's
-# sums and α = 0.0005, and the same with the sums every step and every 4 steps, and at
-# α = 0.001 and 0.0002), and the smoothing length h/dp at the tier's spacing and finer. The published
+# sums and α = 0.0002, and the same with the sums every step and every 4 steps, and at
+# α = 0.001 and 0.0005), and the smoothing length h/dp at the tier's spacing and finer. The published
 # front (docs/validation/front) ran an earlier version of this file; its MANIFEST.json names
 # the engine and each run's scheme. `snakemake --cores 2 publish --configfile config/front.yaml`
 results: results/front
@@ -16,7 +16,7 @@ scenes:
   front_wave_alone_every1: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.shifting_every=1]}
   front_wave_alone_every4: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.shifting_every=4]}
   front_wave_alone_a001: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.alpha=0.001]}
-  front_wave_alone_a0002: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.alpha=0.0002]}
+  front_wave_alone_a0005: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.alpha=0.0005]}
   # waves alone, the smoothing length's axis at dp = 0.01 and 0.0075 m
   front_wave_alone_h20: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.h_over_dp=2.0]}
   front_wave_alone_h17: {scene: config/scenes/wave_alone.yaml, analysis: wave, dp: 0.01, set: [physics.h_over_dp=1.7]}

@@ -233,9 +233,12 @@ class Simulation:
         self.pid, self._pid2 = self._pid2, self.pid
         gather_int(self.cell, self.perm, self._cell2)
         self.cell, self._cell2 = self._cell2, self.cell
-        if self._shift_sums is not None and (self.shift_due() or self.gc_lag):
-            # the last pair pass's sums, for this step's shift (and correction)
+        lag = self.gc_lag and self.step > 0
+        if self._shift_sums is not None and (self.shift_due() or (lag and self.rows_due())):
+            # the last pair pass's sums, for this step's shift (and correction's rows)
             self._shift_sums = np.take(self._shift_sums, self.perm, axis=0)
+        if lag and not self.rows_due():   # the rows kept from the last sums follow their particles
+            self._corr = np.take(self._corr, self.perm, axis=0)
 
     def shift_due(self):
         """Whether this step shifts (physics.shifting_every), with the sums of the last
@@ -246,10 +249,21 @@ class Simulation:
         """Whether this step's pair pass takes shifting's sums: the next step shifts. With
         physics.correction_lag also step 0 and, shifting off, every shifting_every-th step:
         the correction's rows come from the last sums taken, up to shifting_every steps old."""
-        due = (self.step + 1) % self.shifting_every == 0
+        return self._sums_at(self.step)
+
+    def _sums_at(self, step):
+        due = (step + 1) % self.shifting_every == 0
         if self.gc_lag:
-            return self.step == 0 or due
+            return step == 0 or due
         return self.shifting > 0 and due
+
+    def rows_due(self):
+        """Whether this step's correction makes its rows from the sums (physics.correction_lag,
+        after step 0): the last step's pair pass took new ones, or the hydrostatic split is
+        on (its columns follow z and rho each step). Between new sums the rows are the same
+        function of the same sums, so they are kept and follow their particles through the
+        sort; only a particle that is no longer fluid has its row reset (correction_keep_at)."""
+        return self.rho_g > 0 or self._sums_at(self.step - 1)
 
     def eos(self):
         equation_of_state(self.S[4], self.k.rho0, self.k.c0, self.gz, self.p, self.cs, self.pr,
@@ -337,9 +351,12 @@ class Simulation:
         blended gradient correction and hydrostatic split, for the pair pass."""
         S, g, k = self.S, self.grid, self.k
         if self.gc_lag and self.step > 0:   # from the last pair pass's sums
-            self.loops.correction_from_sums(S[1], S[4], self.kind, k.h, self.gc_theta,
-                                            self.gc == 2, self.gc_taper, self.rho_g,
-                                            self.z_still, self._shift_sums, self._corr)
+            if self.rows_due():
+                self.loops.correction_from_sums(S[1], S[4], self.kind, k.h, self.gc_theta,
+                                                self.gc == 2, self.gc_taper, self.rho_g,
+                                                self.z_still, self._shift_sums, self._corr)
+            else:
+                self.loops.correction_keep(self.kind, self._corr)
             return
         self.loops.correction(S[0], S[1], S[4], self.kind, self.cell, g.cell_start, g.nx, g.nz, g.period,
                    k.h, k.mass, self.alpha_d, self.gc_theta, self.gc == 2, self.gc_taper,

@@ -110,11 +110,16 @@ def _simulate(scene, dp, steps, *sets):
      ["tank.length=0.69", "parts.standing_wave.wavelength=0.69", "tank.periodic=true",
       "fluid.jitter=0.2", "physics.gradient_correction=0.5",
       "physics.hydrostatic_split=true", "probes.gauges=[]"]),
-    # the correction from the last pair pass's sums (correction_lag), with shifting
-    ("config/scenes/standing_wave.yaml", 0.0345, 3,
+    # the correction from the last pair pass's sums (correction_lag), with shifting every
+    # second step: rows from new sums (steps 1, 2), then kept through the sort (step 3)
+    ("config/scenes/standing_wave.yaml", 0.0345, 4,
      ["tank.length=0.69", "parts.standing_wave.wavelength=0.69", "tank.periodic=true",
       "fluid.jitter=0.2", "physics.gradient_correction=0.5", "physics.correction_lag=true",
-      "physics.shifting=0.05", "probes.gauges=[]"]),
+      "physics.shifting=0.05", "physics.shifting_every=2", "probes.gauges=[]"]),
+    # the same without shifting, on the current generator: kept rows and kind changes
+    ("config/scenes/current_alone.yaml", 0.04, 4,
+     ["parts.current.ramp_time=0.01", "physics.gradient_correction=0.5",
+      "physics.correction_lag=true", "physics.shifting_every=2"]),
 ])
 def test_cuda_simulator_agrees_with_the_cpu_field_by_field(scene, dp, steps, sets):
     """The cuda backend's kernels (gather pass) against the CPU's (symmetric pass), every

@@ -212,3 +212,39 @@ def test_the_lagged_correction_takes_its_sums_with_shiftings_and_keeps_them_betw
     d = np.concatenate([s.ravel() for s in stale])
     assert 1e-4 < np.median(d) < 5e-3, np.median(d)   # sums one step old: 2.5e-5
     assert np.percentile(d, 99) < 0.05
+
+
+def test_the_lagged_rows_kept_between_sums_are_the_rows_remade_each_step():
+    """physics.correction_lag without the split: between new sums the rows are kept and
+    follow their particles through the sort, in place of being remade each step from
+    the same sums gathered through the sort. On a tank whose kinds never change the two
+    give the same state to the bit; rows left unsorted would not. On the current
+    generator every particle that is not fluid carries the identity row."""
+    sets = ("fluid.jitter=0.2", "physics.shifting=0.05", "physics.shifting_every=4",
+            "physics.gradient_correction=0.7", "physics.correction_lag=true")
+    cfg = load_scene("config/scenes/standing_wave.yaml",
+                     ["resolution.dp=0.02", "tank.periodic=true", *sets])
+    kept, remade = Simulation(cfg), Simulation(cfg)
+    remade.rows_due = lambda: True
+    due = []
+    for _ in range(10):
+        due.append(kept.rows_due())
+        for sim in (kept, remade):
+            sim.sort()
+            sim.integrate(sim.advance())
+    assert due == [True, True, False, False, True, False, False, False, True, False]
+    assert np.array_equal(kept.S, remade.S)
+    assert np.array_equal(kept._corr[:, :3], remade._corr[:, :3])
+    eye = np.array([1.0, 0.0, 1.0])
+    assert (np.abs(kept._corr[kept.kind == kinds.FLUID, :3] - eye).sum(1) > 0).sum() > 300
+
+    sim = Simulation(load_scene("config/scenes/current_alone.yaml",
+                                ["resolution.dp=0.04", "parts.current.ramp_time=0.01",
+                                 "physics.gradient_correction=0.5",
+                                 "physics.correction_lag=true", "physics.shifting_every=4"]))
+    for _ in range(12):
+        sim.sort()
+        sim.integrate(sim.advance())
+    other = sim.kind != kinds.FLUID
+    assert np.array_equal(sim._corr[other, :3], np.tile(eye, (other.sum(), 1)))
+    assert (np.abs(sim._corr[~other, :3] - eye).sum(1) > 0).sum() > 100

@@ -329,6 +329,11 @@ def correction_from_sums(z, rho, kind, h, theta, mean_form, taper, rho_g, z_s, s
                                 out)
 
 
+def correction_keep(kind, out):
+    for i in prange(kind.shape[0]):
+        correction_keep_at(i, kind, out)  # noqa: F821
+
+
 def wrap_periodic(x, x0, period):
     for i in prange(x.shape[0]):
         wrap_at(i, x, x0, period)  # noqa: F821
@@ -493,7 +498,7 @@ _SERIAL = ("step_bounds", "current_collect", "current_impose", "current_transiti
            "packing_surface_sums")
 _PAIR_PASS = ("compute_rates", "compute_rates_sym")
 _LOOPS = (equation_of_state, compute_rates, compute_rates_sym, step_bounds, shepard_filter,
-          extrapolate_wall_pressure, correction, correction_from_sums, wrap_periodic, shift_sums, apply_shift, verlet_step, kdk_step,
+          extrapolate_wall_pressure, correction, correction_from_sums, correction_keep, wrap_periodic, shift_sums, apply_shift, verlet_step, kdk_step,
           reflect_at_walls, sponge_forces, sample_gauges, sample_points, current_collect,
           current_impose, current_transitions, current_lid, current_bed_departure,
           current_add_departure, packing_concentration, packing_interior,

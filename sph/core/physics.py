@@ -148,27 +148,6 @@ def is_moving(k):
     return k == FLUID or k == BUFFER_IN or k == BUFFER_OUT
 
 
-def pair_matrix(bi0, bi1, bi2, bj0, bj1, bj2, pi_, pj_, mean_form):
-    """The corrected pair's pressure matrix, symmetric (m0, m1, m2 = xx, xz, zz), and the two
-    matrices its continuity takes (for i, for j): the reverse form P_i B_j + P_j B_i with
-    B_j for i and B_i for j (Zhang, Adams and Hu 2024), or the mean form (P_i + P_j) L_ij
-    with L_ij = ((A_i + A_j) / 2)^-1 for both (A the blended M). Either pairs its momentum
-    with its continuity so that the pair's work is the fluid's elastic energy."""
-    if mean_form:
-        a0 = F(0.5) * (bi0 + bj0)
-        a1 = F(0.5) * (bi1 + bj1)
-        a2 = F(0.5) * (bi2 + bj2)
-        idet = F(1.0) / (a0 * a2 - a1 * a1)
-        l0 = a2 * idet
-        l1 = -a1 * idet
-        l2 = a0 * idet
-        s = pi_ + pj_
-        return s * l0, s * l1, s * l2, l0, l1, l2, l0, l1, l2
-    return (pi_ * bj0 + pj_ * bi0, pi_ * bj1 + pj_ * bi1, pi_ * bj2 + pj_ * bi2,
-            bj0, bj1, bj2, bi0, bi1, bi2)
-
-
-
 def corrected_row(i, corr, split):
     """The receiver's side of the correction pass's rows, read once for all its pairs:
     (B_i xx, xz, zz, s_i, p_h,i); s_i and p_h,i zero without the hydrostatic split."""
@@ -183,7 +162,12 @@ def corrected_terms(row_i, j, pri, prj, vis, cu, cw, gxk, gzk, corr, gc, split, 
     cont the continuity sum's term and f the pressure-plus-viscous vector subtracted from
     i's sum (added to j's). With ``split`` (the hydrostatic split on) the split's pressures
     are the receiver's: p - s p_h with s of the particle that takes the term.
-    ``vis``: Monaghan's Pi_ij (0 for a receding pair); gxk, gzk: grad_i W_ij."""
+    ``vis``: Monaghan's Pi_ij (0 for a receding pair); gxk, gzk: grad_i W_ij.
+    The pair's pressure matrix is the reverse form P_i B_j + P_j B_i, its continuity B_j
+    grad W for i and B_i grad W for j (Zhang, Adams and Hu 2024), or the mean form
+    (P_i + P_j) L_ij with L_ij = ((A_i + A_j) / 2)^-1 for both (A the blended M, gc = 2).
+    Either pairs its momentum with its continuity so that the pair's work is the fluid's
+    elastic energy. The matrices are applied to grad W, never formed."""
     bi0, bi1, bi2, si, hi = row_i
     if split:
         sj = F(corr[j, 3])
@@ -204,23 +188,46 @@ def corrected_terms(row_i, j, pri, prj, vis, cu, cw, gxk, gzk, corr, gc, split, 
             return cont, cont, fxi, fzi, fxi, fzi
         b = (pri - sj * hi) + (prj - sj * hj) - vis
         return cont, cont, fxi, fzi, b * gxk, b * gzk
-    mean_form = gc == 2
     bj0 = F(corr[j, 0])
     bj1 = F(corr[j, 1])
     bj2 = F(corr[j, 2])
-    m0, m1, m2, ci0, ci1, ci2, cj0, cj1, cj2 = pair_matrix(bi0, bi1, bi2, bj0, bj1, bj2,
-                                                           pii, pji, mean_form)
-    conti = cu * (ci0 * gxk + ci1 * gzk) + cw * (ci1 * gxk + ci2 * gzk)
-    fxi = m0 * gxk + m1 * gzk - vis * gxk
-    fzi = m1 * gxk + m2 * gzk - vis * gzk
+    if gc == 2:
+        # the mean form: L_ij grad W once, for both continuities and both pressures
+        lx, lz = mean_gradient(bi0, bi1, bi2, bj0, bj1, bj2, gxk, gzk)
+        conti = cu * lx + cw * lz
+        fxi = (pii + pji) * lx - vis * gxk
+        fzi = (pii + pji) * lz - vis * gzk
+        if not need_j or sj == si:
+            return conti, conti, fxi, fzi, fxi, fzi
+        b = (pri - sj * hi) + (prj - sj * hj)
+        return conti, conti, fxi, fzi, b * lx - vis * gxk, b * lz - vis * gzk
+    # the reverse form: B_j grad W takes i's continuity and i's pressure, B_i grad W j's
+    # continuity and j's pressure (P_i B_j + P_j B_i applied to grad W)
+    jx = bj0 * gxk + bj1 * gzk
+    jz = bj1 * gxk + bj2 * gzk
+    ix = bi0 * gxk + bi1 * gzk
+    iz = bi1 * gxk + bi2 * gzk
+    conti = cu * jx + cw * jz
+    fxi = pii * jx + pji * ix - vis * gxk
+    fzi = pii * jz + pji * iz - vis * gzk
     if not need_j:
         return conti, conti, fxi, fzi, fxi, fzi
-    contj = cu * (cj0 * gxk + cj1 * gzk) + cw * (cj1 * gxk + cj2 * gzk)
+    contj = cu * ix + cw * iz
     if sj == si:
         return conti, contj, fxi, fzi, fxi, fzi
-    n0, n1, n2, _, _, _, _, _, _ = pair_matrix(bi0, bi1, bi2, bj0, bj1, bj2,
-                                               pri - sj * hi, prj - sj * hj, mean_form)
-    return conti, contj, fxi, fzi, n0 * gxk + n1 * gzk - vis * gxk, n1 * gxk + n2 * gzk - vis * gzk
+    pij = pri - sj * hi
+    pjj = prj - sj * hj
+    return (conti, contj, fxi, fzi, pij * jx + pjj * ix - vis * gxk,
+            pij * jz + pjj * iz - vis * gzk)
+
+
+def mean_gradient(bi0, bi1, bi2, bj0, bj1, bj2, gxk, gzk):
+    """L_ij grad W with L_ij = ((A_i + A_j) / 2)^-1 (the mean form)."""
+    a0 = F(0.5) * (bi0 + bj0)
+    a1 = F(0.5) * (bi1 + bj1)
+    a2 = F(0.5) * (bi2 + bj2)
+    idet = F(1.0) / (a0 * a2 - a1 * a1)
+    return (a2 * gxk - a1 * gzk) * idet, (a0 * gzk - a1 * gxk) * idet
 
 # ---------------------------------------------------------------- EOS (rates.py)
 def eos_at(i, rho, rho0, c0, gz, p, cs, pr, irho, hq):
@@ -577,6 +584,17 @@ def correction_from_sums_at(i, z, rho, kind, h, theta, mean_form, taper, rho_g, 
         return
     correction_rows(i, z[i], h, theta, mean_form, taper, z_s, ss[i, 0], ss[i, 9], ss[i, 10],
                     ss[i, 11], ss[i, 12] > 0.0, out)
+
+
+def correction_keep_at(i, kind, out):
+    """Row i kept from the last sums (physics.correction_lag between new sums): the
+    identity once the particle is no longer fluid (a buffer's, as its sums would give)."""
+    if kind[i] != FLUID:
+        out[i, 0] = 1.0
+        out[i, 1] = 0.0
+        out[i, 2] = 1.0
+        out[i, 3] = 0.0
+        out[i, 4] = 0.0
 
 
 def correction_rows(i, zi, h, theta, mean_form, taper, z_s, sc, mxx, mxz, mzz, walls, out):

@@ -202,6 +202,7 @@ class CudaSimulation(Simulation):
         # the correction pass's rows (unread with the correction and the split off)
         corr = self.__dict__.get("_corr")
         self.d_corr = cuda.to_device(corr if corr is not None else np.zeros((1, 5)))
+        self.d_corr2 = cuda.device_array_like(self.d_corr)
         # the packing relaxation's scratch: C, the interior flags, the interior's sum and
         # count, the near-surface tops (a column each) and sums (by bin and row, by row)
         if self.packing:
@@ -218,10 +219,10 @@ class CudaSimulation(Simulation):
         if self._shift_sums is not None:   # (and the correction's, with correction_lag)
             self.d_shift_sums = cuda.to_device(self._shift_sums)
             self.d_shift_sums2 = cuda.device_array_like(self.d_shift_sums)
-        if self.shifting > 0:
-            self.d_shift = cuda.to_device(self._shift)
         else:
             self.d_shift_sums = cuda.to_device(np.zeros((1, 9)))
+        if self.shifting > 0:
+            self.d_shift = cuda.to_device(self._shift)
         self.d_no_shift_sums = cuda.to_device(np.zeros((1, 9)))
 
     def to_host(self):
@@ -237,6 +238,8 @@ class CudaSimulation(Simulation):
             self.xs = self.d_xs.copy_to_host()
         if self._shift_sums is not None:
             self._shift_sums = self.d_shift_sums.copy_to_host()
+        if self.__dict__.get("_corr") is not None:   # (kept between sums: correction_lag)
+            self._corr = self.d_corr.copy_to_host()
         self.n_reflected = int(self.d_reflected.copy_to_host()[0])
 
     def __getstate__(self):
@@ -287,11 +290,15 @@ class CudaSimulation(Simulation):
         self.d_pid, self.d_pid2 = self.d_pid2, self.d_pid
         f.k_gather_int[bn, K.BLOCK](self.d_cell, self.d_perm, self.d_cell2)
         self.d_cell, self.d_cell2 = self.d_cell2, self.d_cell
-        if self.shift_due() or self.gc_lag:   # the last pair pass's sums, for this step's
-            #                                     shift (and correction)
+        lag = self.gc_lag and self.step > 0
+        if self.shift_due() or (lag and self.rows_due()):   # the last pair pass's sums, for
+            #                                     this step's shift (and correction's rows)
             f.k_gather_particles[bn, K.BLOCK](self.d_shift_sums, self.d_perm,
                                               self.d_shift_sums2)
             self.d_shift_sums, self.d_shift_sums2 = self.d_shift_sums2, self.d_shift_sums
+        if lag and not self.rows_due():   # the rows kept from the last sums follow their particles
+            f.k_gather_particles[bn, K.BLOCK](self.d_corr, self.d_perm, self.d_corr2)
+            self.d_corr, self.d_corr2 = self.d_corr2, self.d_corr
 
     def eos(self):
         k = self.k
@@ -377,9 +384,12 @@ class CudaSimulation(Simulation):
     def correct(self):
         g, k, S = self.grid, self.k, self.d_S
         if self.gc_lag and self.step > 0:   # from the last pair pass's sums
-            self.fam.k_correction_from_sums[_blocks(self.n), K.BLOCK](
-                S[1], S[4], self.d_kind, k.h, self.gc_theta, self.gc == 2, self.gc_taper,
-                self.rho_g, self.z_still, self.d_shift_sums, self.d_corr)
+            if self.rows_due():
+                self.fam.k_correction_from_sums[_blocks(self.n), K.BLOCK](
+                    S[1], S[4], self.d_kind, k.h, self.gc_theta, self.gc == 2, self.gc_taper,
+                    self.rho_g, self.z_still, self.d_shift_sums, self.d_corr)
+            else:
+                self.fam.k_correction_keep[_blocks(self.n), K.BLOCK](self.d_kind, self.d_corr)
             return
         self.fam.k_correction[_blocks(self.n), K.BLOCK](
             S[0], S[1], S[4], self.d_kind, self.d_cell, self.d_cell_start, g.nx, g.nz,

@@ -178,6 +178,12 @@ def k_correction_from_sums(z, rho, kind, h, theta, mean_form, taper, rho_g, z_s,
                                 out)
 
 
+def k_correction_keep(kind, out):
+    i = cuda.grid(1)
+    if i < kind.shape[0]:
+        correction_keep_at(i, kind, out)  # noqa: F821
+
+
 def k_wrap(x, x0, period):
     i = cuda.grid(1)
     if i < x.shape[0]:
@@ -370,7 +376,7 @@ def k_current_add_departure(x, z, rho, rhoh, kind, k_a, lo, width, nbin, dep, de
 KERNELS = (k_fill, k_cells, k_scan, k_scatter, k_order_cells, k_gather_rows,
            k_gather_particles, k_gather_int,
            k_eos, k_wall_pressure, k_shepard, k_take_density, k_shift_mark, k_shift_of,
-           k_shift_apply, k_rates, k_correction, k_correction_from_sums, k_wrap, k_bounds, k_kdk, k_verlet, k_copy, k_reflect, k_sponge,
+           k_shift_apply, k_rates, k_correction, k_correction_from_sums, k_correction_keep, k_wrap, k_bounds, k_kdk, k_verlet, k_copy, k_reflect, k_sponge,
            k_gauges, k_packing_concentration, k_packing_interior, k_packing_interior_sum,
            k_packing_ztop, k_packing_surface_sums, k_packing_apply, k_current_impose, k_current_transitions, k_current_lid,
            k_current_bed_departure, k_current_add_departure)

@@ -7,7 +7,7 @@ name: hard_opposing_near_blocking
 description: wave_opposing_current.yaml with U = -0.30 m/s (blocking at -0.390 m/s), H = 5 cm on the current
 reference: Umeyama M. (2011) J. Waterw. Port Coast. Ocean Eng. 137(2) 85-94; He et al. (2017)
 resolution: {dp: 0.02}
-physics: {h_over_dp: 2.5, delta: 0.1, alpha: 0.0005, wall_viscosity: 0.0, eps: 0.0, packing_tau: 1.0, packing_surface_tau: 1.0, cfl: 0.5, shifting: 0.05, shifting_every: 8, gradient_correction: 0.7, correction_lag: true}  # as the Umeyama current scenes
+physics: {h_over_dp: 2.5, delta: 0.1, alpha: 0.0002, wall_viscosity: 0.0, eps: 0.0, packing_tau: 1.0, packing_surface_tau: 1.0, cfl: 0.5, shifting: 0.05, shifting_every: 8, gradient_correction: 0.7, correction_lag: true}  # as the Umeyama current scenes
 tank: {length: 7.5, height: 0.4}
 fluid: {depth: 0.3, lattice: hydrostatic}
 run: {t_end: 15.0, probe_every: 0.025}

@@ -6,7 +6,7 @@ name: hard_steep_wave
 description: wave_alone.yaml with H/L = 0.08 (H = 0.11 m; Miche limit 0.171 m)
 reference: Umeyama M. (2011) J. Waterw. Port Coast. Ocean Eng. 137(2) 85-94; He et al. (2017)
 resolution: {dp: 0.02}
-physics: {h_over_dp: 2.5, delta: 0.1, alpha: 0.0005, wall_viscosity: 0.0, eps: 0.0, cfl: 0.5, shifting: 0.05, shifting_every: 8, gradient_correction: 0.7, correction_lag: true}  # as wave_alone
+physics: {h_over_dp: 2.5, delta: 0.1, alpha: 0.0002, wall_viscosity: 0.0, eps: 0.0, cfl: 0.5, shifting: 0.05, shifting_every: 8, gradient_correction: 0.7, correction_lag: true}  # as wave_alone
 tank: {length: 6.9, height: 0.4}
 fluid: {depth: 0.3}
 run: {t_end: 15.0, probe_every: 0.025}
