@@ -60,7 +60,9 @@ def synthetic_run(U, H0, growth, decay_per_L, stroke, paddle_H, shear=0.0, kr_st
          "paddle_x": (("time",), paddle_x)},
         coords={"time": t, "gauge": ids, "gauge_x": ("gauge", xs), "probe": pids,
                 "probe_x": ("probe", np.array(px)), "probe_z": ("probe", np.array(pz))},
-        attrs={"current_x_inlet": X_OPEN, "current_x_outlet": 6.9, "current_t0": 0.0,
+        # the near opening is the inlet of a following current, the outlet of an opposing one
+        attrs={"current_x_inlet": X_OPEN if U > 0 else 6.9,
+               "current_x_outlet": 6.9 if U > 0 else X_OPEN, "current_t0": 0.0,
                "dp_m": DP, "paddle_H": paddle_H, "scene_config_json": json.dumps(cfg)})
     return ds
 
@@ -220,3 +222,44 @@ def test_shear_work_is_the_wave_stress_times_the_shear():
     flux = 1000.0 * 9.81 * 0.02 ** 2 / 8 * theory.group_velocity_relative(k, D)
     assert shear_work_share(rows, 1.0, 2.0, 0.02, T, D) == pytest.approx(0.3 * want / flux,
                                                                          rel=1e-9)
+
+
+def test_outlet_kinetic_share_is_the_bed_orbital_energy_the_outflow_carries_down():
+    """rho <u'^2> / 2 at the bed of a linear wave on the current, carried down at |U| d, over
+    the still wave's E c_g (c_g by differentiating the dispersion relation numerically): a
+    formula with cosh for sinh, without the mean's half or at the still wave's frequency fails."""
+    from sph.analysis.along import outlet_kinetic_share
+    U, H0, rho, g = -0.08, 0.02, 1000.0, 9.81
+    growth = theory.wave_action_ratio(W_, D, U) - 1.0
+    H = H0 * (1.0 + growth)
+    wave = theory.Stokes2(H * 1e-3, T, D, U)           # small: the second order is negligible
+    t = np.linspace(0.0, T, 4001)[:-1]
+    u, _ = wave.velocity(0.0, 0.0, t)
+    ub2_mean = np.mean((u - U) ** 2) * 1e6             # back to height H
+    flux_down = 0.5 * rho * ub2_mean * abs(U) * D
+    k0 = theory.wavenumber(W_, D, 0.0)
+    sig = lambda k: math.sqrt(g * k * math.tanh(k * D))  # noqa: E731
+    cg0 = (sig(k0 * (1 + 1e-6)) - sig(k0 * (1 - 1e-6))) / (2e-6 * k0)
+    expected = flux_down / (rho * g * H0 ** 2 / 8 * cg0)
+    got = outlet_kinetic_share(W_, D, U, growth)
+    assert got == pytest.approx(expected, rel=1e-4)
+    assert 0.012 < got < 0.02                          # the opposing Umeyama current: 1.6 %
+    assert outlet_kinetic_share(W_, D, -1e-9, 0.0) < 1e-9
+
+
+@pytest.mark.parametrize("U", [0.08, -0.08])
+def test_wave_action_less_the_outlet_only_where_the_waves_cross_an_outlet(U):
+    """The opposing current's near opening is its outlet; the following current's outlet is
+    past 3L, so its target is wave action's."""
+    from sph.analysis.along import outlet_kinetic_share
+    r = along_tank(synthetic_run(U, 0.02, growth=0.07, decay_per_L=0.02, stroke=0.02,
+                                 paddle_H=0.02), T, D, U)
+    if U > 0:
+        assert r["outlet_kinetic_share"] == 0.0
+        assert r["growth_theory_less_outlet"] == r["growth_theory"]
+    else:
+        f = outlet_kinetic_share(W_, D, U, r["growth_theory"])
+        assert r["outlet_kinetic_share"] == pytest.approx(f, rel=1e-12)
+        assert r["growth_theory_less_outlet"] == pytest.approx(
+            (1 + r["growth_theory"]) * math.sqrt(1 - f) - 1, rel=1e-12)
+        assert r["growth_theory"] - r["growth_theory_less_outlet"] > 0.005

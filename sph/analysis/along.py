@@ -21,6 +21,10 @@ A wave run's height at x = 3L is the product of three factors, each measured her
 3. **The decay on the current**: 1 - exp(slope L) of that fit, against the decay in still
    water at the same resolution (the wave-alone run's fit over 0.9-4.5 m).
 
+An outlet that the waves cross before 3L takes their orbital kinetic energy down with the
+current it draws out of the tank, which wave action on a uniform current has no bed to lose
+(``outlet_kinetic_share``); ``growth_theory_less_outlet`` is wave action less it.
+
 The incident height comes from the three-gauge split (``reflection``) over each gauge and its
 next two (its two before where the next two cross the opening), with the wavenumbers of the
 local current, and belongs to the middle of the three. The opening sends a few per cent of
@@ -94,6 +98,20 @@ def paddle_stroke(ds, T, t0, t1):
     m = (t >= t0) & (t <= t1)
     _, B = harmonic_fit(t[m], ds["paddle_x"].values[m], 2 * math.pi / T, slow_degree=2)
     return 2.0 * abs(B[0])
+
+
+def outlet_kinetic_share(omega, d, U, growth, g=9.81):
+    """The share of the still reach's wave energy flux E c_g that an opening drawing the
+    current U out through the bed under the waves takes down with it: the mean orbital
+    kinetic energy at the bed, rho u_b^2 / 4 (linear, u_b = (H / 2) sigma / sinh kd on the
+    current, H = (1 + growth) H_still), carried down at the opening's flux |U| d, over
+    rho g H_still^2 c_g0 / 8. Independent of H (docs/notes/wave-current-factors.md, the
+    opening the current leaves by)."""
+    k = theory.wavenumber(omega, d, U, g)
+    sigma = omega - k * U
+    cg0 = theory.group_velocity_relative(theory.wavenumber(omega, d, 0.0, g), d, g)
+    return ((1.0 + growth) ** 2 * sigma ** 2 * abs(U) * d
+            / (2.0 * g * math.sinh(k * d) ** 2 * cg0))
 
 
 def along_tank(ds, T, d, U=0.0, H_target=None, g=9.81):
@@ -206,7 +224,13 @@ def along_tank(ds, T, d, U=0.0, H_target=None, g=9.81):
         kr = {r["x_trio"]: r["Kr"] for r in rows
               if "Kr" in r and r["x_trio"][0] >= 0.3 - 1e-9 and r["x_trio"][1] < x_open}
         kr = list(kr.values())
+        # an outlet between the still gauges and 3L (the opposing current's near opening)
+        x_out = float(ds.attrs["current_x_outlet"])
+        f_out = (outlet_kinetic_share(omega, d, U_w, ratio - 1.0, g)
+                 if x_out < g3["x"] else 0.0)
         out.update({
+            "outlet_kinetic_share": f_out,
+            "growth_theory_less_outlet": ratio * math.sqrt(1.0 - f_out) - 1.0,
             "x_ref_m": x_ref, "H_on_m": H_on,
             "growth_onto_current": H_on / H_still - 1.0,
             "still_to_opening_L": (x_ref - x_still) / L0,

@@ -27,7 +27,8 @@ df = df.reindex(columns=[
     "u_mean_nrmse", "mean_level_m", "window_s",
     "H_still_rel_error", "stroke_rel_to_law", "growth_onto_current",
     "still_to_opening_L", "growth_less_still_decay", "growth_theory",
-    "growth_theory_abrupt_step", "Kr_before_opening", "Kr_theory_transition",
+    "growth_theory_abrupt_step", "outlet_kinetic_share", "growth_theory_less_outlet",
+    "Kr_before_opening", "Kr_theory_transition",
     "U_weighted_m_s", "decay_on_current_per_wavelength", "decay_still_same_dp",
     "particles", "wall_s", "wall_s_per_simulated_s", "particle_steps_per_s"])
 df.to_csv(snakemake.output.csv, index=False)  # noqa: F821
