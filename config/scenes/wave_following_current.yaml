@@ -48,6 +48,7 @@ parts:
     n_b: 8
     rigid_lid: false
     ramp: seiche          # one sloshing period: no seiche left, no lid needed (docs/parts.md, start-up)
+    buffer_pressure: wave # the buffers take the waves' pressure: the outlet's drain into the bed halved (docs/notes/wave-current-factors.md)
   sponge:
     x_start: 7.6
     length: 2.1
