@@ -363,7 +363,7 @@ def block_factors(folder, criteria):
                      p(r, "H_still_rel_error"),
                      p(r, "growth_onto_current") if cur else "",
                      p(r, "growth_less_still_decay") if cur else "",
-                     (f"{p(r, 'growth_theory')} ({p(r, 'growth_theory_abrupt_step')})")
+                     (f"{p(r, 'growth_theory')} ({p(r, 'growth_theory_less_outlet')})")
                      if cur else "",
                      (f"{p(r, 'decay_on_current_per_wavelength', False)} "
                       f"({p(r, 'decay_still_same_dp', False)})") if cur
@@ -372,7 +372,7 @@ def block_factors(folder, criteria):
                      if cur else ""))
     return md_table(["run", "H at 3L", "stroke / law", "H_still / linear for the stroke",
                      "onto the current", "less still decay",
-                     "wave action (abrupt step)",
+                     "wave action (less the outlet)",
                      "decay per L (still water, same dp)", "K_r before the opening (theory)"],
                     rows, ["---"] + ["---:"] * 8)
 
