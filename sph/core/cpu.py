@@ -480,7 +480,7 @@ def current_lid(z, w, wh, kind, z_lid):
 def current_bed_departure(x, z, rho, kind, lo, width, nbin, zmax, depth, rho0, g, B, acc, cnt):
     """Per bin: the sum and count of the fluid's density departure from hydrostatic."""
     for i in range(x.shape[0]):
-        b = bed_bin(i, x, z, kind, lo, width, nbin, zmax)  # noqa: F821
+        b = bed_bin(x[i], z[i], kind[i], lo, width, nbin, zmax)  # noqa: F821
         if b >= 0:
             acc[b] += rho[i] - hydrostatic_rho(z[i], depth, rho0, g, B)  # noqa: F821
             cnt[b] += 1.0
@@ -488,8 +488,11 @@ def current_bed_departure(x, z, rho, kind, lo, width, nbin, zmax, depth, rho0, g
 
 def current_add_departure(x, z, rho, rhoh, kind, k_a, lo, width, nbin, dep, depth, rho0, g, B):
     for i in range(x.shape[0]):
-        add_departure_at(i, x, z, rho, rhoh, kind, k_a, lo, width, nbin, dep, depth, rho0,  # noqa: F821
-                         g, B)
+        b = departure_bin(x[i], kind[i], k_a, lo, width, nbin)  # noqa: F821
+        if b >= 0:
+            r = hydrostatic_rho(z[i], depth, rho0, g, B) + dep[b]  # noqa: F821
+            rho[i] = r
+            rhoh[i] = r
 
 
 # loops that write one scalar result are serial (a reduction)

@@ -1076,32 +1076,33 @@ def lid_at(i, z, w, wh, kind, z_lid):
         wh[i] = 0.0
 
 
-def bed_bin(i, x, z, kind, lo, width, nbin, zmax):
-    """The bin (of width ``width`` from x = lo) of fluid particle i with 0 < z < zmax, or
-    -1: the bins in which the fluid's departure from hydrostatic is averaged."""
-    if kind[i] == FLUID and z[i] > 0.0 and z[i] < zmax:
-        b = int(math.floor((x[i] - lo) / width))
+def bed_bin(xi, zi, ki, lo, width, nbin, zmax):
+    """The bin (of width ``width`` from x = lo) of a fluid particle at (xi, zi) with
+    0 < z < zmax, or -1: the bins in which the fluid's departure from hydrostatic is
+    averaged. Scalars in, since a body inlined into a loop over every particle pays the
+    reference counts of each array it takes (docs/notes/step-cost.md)."""
+    if ki == FLUID and zi > 0.0 and zi < zmax:
+        b = int(math.floor((xi - lo) / width))
         if 0 <= b < nbin:
             return b
     return -1
 
 
-def add_departure_at(i, x, z, rho, rhoh, kind, k_a, lo, width, nbin, dep, depth, rho0, g, B):
-    """Buffer particles of kind k_a (x clipped into the bins' range: the channel leans
-    beyond them) and imposed-pressure walls whose x lies in the bins: rho = rho_h(z) + the
-    departure of their bin."""
-    k = kind[i]
-    if k == k_a or k == WALL_IMPOSED:
-        b = int(math.floor((x[i] - lo) / width))
-        if k != k_a and (b < 0 or b >= nbin):
-            return
+def departure_bin(xi, ki, k_a, lo, width, nbin):
+    """The bin whose departure from hydrostatic a particle of kind ki at xi takes, or -1:
+    buffer particles of kind k_a (x clipped into the bins' range: the channel leans beyond
+    them) and imposed-pressure walls whose x lies in the bins. They take rho = rho_h(z) +
+    the departure of their bin."""
+    if ki == k_a or ki == WALL_IMPOSED:
+        b = int(math.floor((xi - lo) / width))
+        if ki != k_a and (b < 0 or b >= nbin):
+            return -1
         if b < 0:
-            b = 0
+            return 0
         if b >= nbin:
-            b = nbin - 1
-        r = hydrostatic_rho(z[i], depth, rho0, g, B) + dep[b]
-        rho[i] = r
-        rhoh[i] = r
+            return nbin - 1
+        return b
+    return -1
 
 
 # ---------------------------------------------------------------- probes (probes.py)

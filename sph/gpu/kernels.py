@@ -359,7 +359,7 @@ def k_current_bed_departure(x, z, rho, kind, lo, width, nbin, zmax, depth, rho0,
                             cnt):
     i = cuda.grid(1)
     if i < x.shape[0]:
-        b = bed_bin(i, x, z, kind, lo, width, nbin, zmax)  # noqa: F821
+        b = bed_bin(x[i], z[i], kind[i], lo, width, nbin, zmax)  # noqa: F821
         if b >= 0:
             cuda.atomic.add(acc, b, rho[i] - hydrostatic_rho(z[i], depth, rho0, g, B))  # noqa: F821
             cuda.atomic.add(cnt, b, 1.0)
@@ -369,8 +369,11 @@ def k_current_add_departure(x, z, rho, rhoh, kind, k_a, lo, width, nbin, dep, de
                             B):
     i = cuda.grid(1)
     if i < x.shape[0]:
-        add_departure_at(i, x, z, rho, rhoh, kind, k_a, lo, width, nbin, dep, depth, rho0,  # noqa: F821
-                         g, B)
+        b = departure_bin(x[i], kind[i], k_a, lo, width, nbin)  # noqa: F821
+        if b >= 0:
+            r = hydrostatic_rho(z[i], depth, rho0, g, B) + dep[b]  # noqa: F821
+            rho[i] = r
+            rhoh[i] = r
 
 
 KERNELS = (k_fill, k_cells, k_scan, k_scatter, k_order_cells, k_gather_rows,
