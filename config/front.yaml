@@ -4,9 +4,9 @@
 # scenes' scheme, shifting every 8 steps with the correction θ = 0.7 from the pair pass's
 # sums and α = 0.0002 (0.0005 on the following current), and the same with the sums every
 # step and every 4 steps, and at other α), and the smoothing length h/dp at the tier's
-# spacing and finer. The published
-# front (docs/validation/front) ran an earlier version of this file; its MANIFEST.json names
-# the engine and each run's scheme. `snakemake --cores 2 publish --configfile config/front.yaml`
+# spacing and finer. The published front (docs/validation/front) ran this file; its
+# MANIFEST.json names the engine and each run's scheme.
+# `snakemake --cores 2 publish --configfile config/front.yaml`
 results: results/front
 threads: 2
 scenes:

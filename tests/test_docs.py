@@ -254,7 +254,12 @@ def test_the_speed_error_block_marks_each_scenes_default_and_its_front():
     assert set(df.scene) == set(publish.WAVE_SCENES)
     for scene in publish.WAVE_SCENES:
         d = df[df.scene == scene]
-        assert d["default"].sum() == 1 and d[d["default"]].publication.iloc[0] == "tier"
+        dd = d[d["default"]]
+        # the tier's run, and the runs of the scene's own at the tier's engine and spacing in
+        # other publications (the front's): one scheme, one spacing, never an older engine's
+        assert (dd.publication == "tier").sum() == 1
+        assert dd.scheme.nunique() == 1 and dd.dp_m.nunique() == 1
+        assert not set(dd.publication) & {"convergence", "cfl"}
         assert len(d) >= 4                       # the tier's spacing and the convergence's three
     import pandas as pd
     from sph.analysis.convergence import pareto_front

@@ -423,10 +423,12 @@ STANDING_WHAT = ("the decay on a linear standing wave periodic in x, on a disord
                  "with shifting (0.02, 0.01 m), the other corrections and the hydrostatic "
                  "split (0.02 m), ordered starts, and the hydrostatic residue against the "
                  "depth and the amplitude")
-FRONT_WHAT = ("waves alone at dp = 0.01 m with the plain scheme (α = 0.001), with shifting, "
-              "with the partial gradient correction and shifting, and at h = 1.7, 2.0 and 2.5 dp, and the three wave scenes at "
-              "dp = 0.02 m with the plain scheme, shifting and the correction with shifting, "
-              "one run at a time on one machine")
+FRONT_WHAT = ("waves alone at dp = 0.01 m with the scenes' scheme, the plain scheme "
+              "(α = 0.001), shifting alone, the scheme's sums every step and every 4 steps "
+              "and at α = 0.001 and 0.0005, at h = 1.7, 2.0 and 2.5 dp, and at dp = 0.0075 m "
+              "at h = 2.0 and 2.5 dp; the three wave scenes at dp = 0.02 m with the scenes' "
+              "scheme and the plain one; the currents at dp = 0.01 m with the plain scheme "
+              "and at the other current's α; one run at a time on one machine")
 # (the README's line says what each holds in fewer words than the validation page)
 OTHERS = [("resolution convergence", "", CONVERGENCE),
           ("studies", "sweeps, absorption, hard cases, long runs", STUDIES),
@@ -735,16 +737,21 @@ def speed_error_runs(folders=(TIER, CONVERGENCE, CFL, FRONT)) -> pd.DataFrame:
     (the studies change the geometry, not the scheme or the spacing): its scene,
     publication, spacing, scheme (in words, scheme_label: the one its manifest records, else
     the plain wave scheme with the overrides its config makes),
-    cost and error at 3L, and which run is the scene's default (the tier's). Cost is wall
+    cost and error at 3L, and which runs are the scene's default: the tier's, and a run of
+    another publication at the tier's engine with no override at the tier's spacing (the
+    front runs the scene's own beside its other rows, in one sitting). Cost is wall
     seconds per simulated second times the run's threads, so that the one-thread
     convergence runs and the two-thread tier share an axis (an upper bound for two threads,
     whose speed-up is under 2)."""
     rows = []
+    tier, tier_se = _manifest(TIER), _read(TIER, "speed_error.csv")
+    tier_dp = {} if tier_se is None else dict(zip(tier_se.scene, tier_se.dp_m))
     for folder in folders:
         man = _manifest(folder)
         se = _read(folder, "speed_error.csv")
         if man is None or se is None:
             continue
+        at_tier = tier is not None and man.get("engine") == tier["engine"]
         scenes = yaml.safe_load((ROOT / man["config"]).read_text())["scenes"] \
             if (ROOT / man["config"]).is_file() else {}
         cpu = man.get("machine", {}).get("cpu") or "CPU not recorded"
@@ -767,7 +774,8 @@ def speed_error_runs(folders=(TIER, CONVERGENCE, CFL, FRONT)) -> pd.DataFrame:
                          "scheme": scheme_label(_scheme_of(run, sets)),
                          "threads": threads,
                          "cost": r.wall_s_per_simulated_s * threads, "error": r.error,
-                         "default": folder == TIER and not sets and not h})
+                         "default": not sets and not h and (
+                             folder == TIER or (at_tier and r.dp_m == tier_dp.get(r.scene)))})
     return pd.DataFrame(rows)
 
 
@@ -780,7 +788,7 @@ def figure_speed_error(df, out=SPEED_FIGURE):
         return None
     schemes = sorted(df.scheme.unique())
     markers = {sch: "osD^v<>PXh"[i % 10] for i, sch in enumerate(schemes)}
-    fig, axes = plt.subplots(1, len(WAVE_SCENES), figsize=(13, 4.4), sharey=True)
+    fig, axes = plt.subplots(1, len(WAVE_SCENES), figsize=(15, 5.5), sharey=True)
     norm = matplotlib.colors.LogNorm(vmin=df.dp_m.min() / 1.2, vmax=df.dp_m.max() * 1.2)
     for ax, scene in zip(axes, WAVE_SCENES):
         d = df[df.scene == scene]
@@ -793,7 +801,8 @@ def figure_speed_error(df, out=SPEED_FIGURE):
                     label="front (no run both cheaper and closer)")
             dd = d[d["default"]]
             ax.scatter(dd.cost, 100 * dd.error, marker="*", s=260, facecolor="none",
-                       edgecolor="crimson", lw=1.3, zorder=4, label="the scene's default (tier)")
+                       edgecolor="crimson", lw=1.3, zorder=4,
+                       label="the scene's default (tier; front at the tier's engine)")
             for _, r in d.iterrows():
                 ax.annotate(f"{r.dp_m:g}, {r.h_over_dp:g}", (r.cost, 100 * r.error), fontsize=7,
                             xytext=(4, 3), textcoords="offset points")
@@ -814,8 +823,8 @@ def figure_speed_error(df, out=SPEED_FIGURE):
         for hd, lb in zip(*ax.get_legend_handles_labels()):
             seen.setdefault(lb, hd)
     labels, handles = list(seen), list(seen.values())
-    fig.legend(handles, labels, fontsize=8, loc="lower center", ncol=len(labels),
-               bbox_to_anchor=(0.45, -0.06), frameon=False)
+    fig.legend(handles, labels, fontsize=8, loc="upper center", ncol=2,
+               bbox_to_anchor=(0.45, 0.0), frameon=False)
     cb = fig.colorbar(sc, ax=axes, label="dp [m] (labels at the points)", pad=0.01)
     cb.set_ticks(sorted(df.dp_m.unique()))
     cb.set_ticklabels([f"{v:g}" for v in sorted(df.dp_m.unique())])
