@@ -158,7 +158,7 @@ fig, axs = plt.subplots(1, 2, figsize=(12, 4.5))
 ax = axs[0]
 own_rows = df[(df.term == "scheme") & (df.wavelengths == 1)].sort_values(
     "dp_m", ascending=False)
-markers = {k: m for k, m in zip(order, "osd^v<>ph*")}
+markers = {k: "osd^v<>ph*XPD8"[i % 14] for i, k in enumerate(order)}   # one a scheme, however many
 dp_colour = {d: c for d, c in zip(sorted(df.dp_m.unique(), reverse=True),
                                   ["C0", "C1", "C2", "C3", "C4"])}
 for _, r in own_rows.iterrows():
