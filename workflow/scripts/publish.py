@@ -774,8 +774,8 @@ def speed_error_runs(folders=(TIER, CONVERGENCE, CFL, FRONT)) -> pd.DataFrame:
                          "scheme": scheme_label(_scheme_of(run, sets)),
                          "threads": threads,
                          "cost": r.wall_s_per_simulated_s * threads, "error": r.error,
-                         "default": not sets and not h and (
-                             folder == TIER or (at_tier and r.dp_m == tier_dp.get(r.scene)))})
+                         "default": (not sets and not h and at_tier
+                                     and r.dp_m == tier_dp.get(r.scene))})
     return pd.DataFrame(rows)
 
 
